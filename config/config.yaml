@@ -35,3 +35,26 @@ asperities:
 
 validation:
   table2_realisations: 100          # seeds per grade for the Table 2 Ra check
+
+# Global sensitivity (Sobol, Morris) over the extents of the maps grids; one model run at the
+# 256 x 256 map surface takes 0.2-0.4 s, so 6 x 256 + 5 x 20 = 1636 runs cost ~4-6 min on 2 cores.
+sensitivity:
+  base_samples: 256                 # N (power of two): 6 N Saltelli runs
+  morris: {trajectories: 20, levels: 4}
+  batch_size: 200                   # runs per batch job (9 jobs)
+  num_resamples: 1000               # bootstrap resamples of the confidence intervals
+  conf_level: 0.95
+  seed: 20240615                    # scrambling, trajectories, bootstrap
+  realisation_seed: 0               # one surface realisation for every sample (common random numbers)
+  bounds: {}                        # null per key (default) = the extent of that maps grid
+
+# FFT-BEM cross-check of the contact stage (needs the extra roughgear[bem]; auto = run only
+# when ContactMechanics is installed). 24 of the 300 levels, 3 solves each, on 512 x 512:
+# ~2-3 min per grade on one core.
+bem:
+  enabled: auto                     # auto | true (required) | false (off)
+  surfaces: null                    # null = every grade
+  seeds: [0]
+  levels: 24
+  plasticity: true                  # pressure capped at the hardness
+  tolerance: 1.0e-6

@@ -17,6 +17,8 @@ converted, so users may write exponents either way.
 from __future__ import annotations
 
 import copy
+import functools
+import json
 import math
 import re
 from collections.abc import Iterator, Mapping
@@ -40,6 +42,7 @@ __all__ = [
     "surface_parameters",
     "surface_seeds",
     "surface_names",
+    "is_measured",
     "specimen_names",
     "material_parameters",
     "surface_material",
@@ -136,10 +139,27 @@ def _format_error(error: jsonschema.ValidationError, root: Mapping[str, Any]) ->
     return f"{_key_path(path)} = {error.instance!r}: {_allowed(error)}"
 
 
-def _coerce_numbers(value: Any, schema: Mapping[str, Any], root: Mapping[str, Any]) -> Any:
-    """Convert numeric strings where the schema expects numbers (YAML 1.1 '1e-9')."""
+def _branch(value: Any, schema: Mapping[str, Any], root: Mapping[str, Any]) -> Mapping[str, Any]:
+    """``schema`` with its ``$ref`` and its ``if``/``then``/``else`` resolved for ``value``.
+
+    Only the form the schema uses is understood: ``if: {required: [...]}`` picks ``then``
+    when ``value`` has every listed key, else ``else`` (a measured or a W-M surface).
+    """
     if "$ref" in schema:
         schema = root["$defs"][schema["$ref"].split("/")[-1]]
+    if "if" not in schema:
+        return schema
+    chosen = schema["then"] if isinstance(value, dict) and all(
+        key in value for key in schema["if"].get("required", ())) else schema.get("else", {})
+    chosen = _branch(value, chosen, root)
+    rest = {key: item for key, item in schema.items() if key not in ("if", "then", "else")}
+    return {**rest, **chosen, "properties": {**rest.get("properties", {}), **chosen.get("properties", {})},
+            "allOf": [*rest.get("allOf", []), *chosen.get("allOf", [])]}
+
+
+def _coerce_numbers(value: Any, schema: Mapping[str, Any], root: Mapping[str, Any]) -> Any:
+    """Convert numeric strings where the schema expects numbers (YAML 1.1 '1e-9')."""
+    schema = _branch(value, schema, root)
     merged: dict[str, Any] = dict(schema)
     for sub in schema.get("allOf", []):
         sub = root["$defs"][sub["$ref"].split("/")[-1]] if "$ref" in sub else sub
@@ -179,6 +199,7 @@ def _fill_defaults(value: Any, schema: Mapping[str, Any], root: Mapping[str, Any
     """Insert the schema's ``default`` of every missing object key (recursively)."""
     if not isinstance(value, dict):
         return value
+    schema = _branch(value, schema, root)
     props = dict(schema.get("properties", {}))
     for sub in schema.get("allOf", []):
         if "$ref" in sub:
@@ -235,6 +256,10 @@ def validate_config(config: Mapping[str, Any], schema: Mapping[str, Any] | None 
     data["surface_defaults"] = {
         **schema["properties"]["surface_defaults"]["default"], **user_surface_defaults
     }
+    bounds = data["sensitivity"]["bounds"]
+    for key in ("torque", "speed_rpm", "fractal_dimension", "fractal_roughness"):
+        if bounds.get(key) is None:  # default: the extent of the maps grid, so the two rankings compare
+            bounds[key] = [min(data["maps"][key]), max(data["maps"][key])]
     _check_cross_keys(data)
     return data
 
@@ -291,13 +316,25 @@ def _check_cross_keys(config: Mapping[str, Any]) -> None:
     if max(maps["torque"]) / geometry.driving.base_radius >= config["mesh"]["max_force"]:
         raise ConfigError(f"config.maps.torque = {maps['torque']!r}: the largest static mesh force must stay below "
                           f"config.mesh.max_force = {config['mesh']['max_force']!r} N")
+    _check_sensitivity(config["sensitivity"], config["mesh"]["max_force"] * geometry.driving.base_radius)
+    _check_bem(config)
     low, high = config["specimens"]["pressure_range"]
     if not low < high:
         raise ConfigError(
             f"config.specimens.pressure_range = {[low, high]!r}: must be [low, high] with low < high"
         )
+    for point, entry in (config["validation"].get("measured_vibration") or {}).items():
+        if point not in config["operating_points"]:
+            raise ConfigError(f"config.validation.measured_vibration.{point}: no such operating point; "
+                              f"known: {', '.join(config['operating_points'])}")
+        for grade in entry if isinstance(entry, Mapping) else ():
+            if grade not in config["surfaces"]:
+                raise ConfigError(f"config.validation.measured_vibration.{point}.{grade}: no such grade; "
+                                  f"known: {', '.join(config['surfaces'])}")
     for name in surface_names(config):
-        params = surface_parameters(config, name)
+        params = surface_parameters(config, name)  # reads a measured surface's file: DataError
+        if is_measured(config, name):
+            continue
         if not params["cutoff_length"] < params["sample_length"]:
             where = ("surfaces." + name if "cutoff_length" in config["surfaces"].get(name, {})
                      else "specimens.surface" if name in config["specimens"]["cases"] else "surface_defaults")
@@ -305,6 +342,62 @@ def _check_cross_keys(config: Mapping[str, Any]) -> None:
                 f"config.{where}.cutoff_length = {params['cutoff_length']!r}: must be smaller "
                 f"than sample_length = {params['sample_length']!r} m"
             )
+
+
+def _check_sensitivity(settings: Mapping[str, Any], max_torque: float) -> None:
+    """Cross-key rules of ``sensitivity``: ordered bounds, N a power of two, even Morris levels."""
+    for key, (low, high) in settings["bounds"].items():
+        if not low < high:
+            raise ConfigError(f"config.sensitivity.bounds.{key} = {[low, high]!r}: must be [low, high] with low < high")
+    torque_high = settings["bounds"]["torque"][1]
+    if torque_high >= max_torque:
+        raise ConfigError(f"config.sensitivity.bounds.torque = {settings['bounds']['torque']!r}: the upper bound must "
+                          f"stay below {max_torque:.6g} N m (config.mesh.max_force x driving base radius)")
+    n = settings["base_samples"]
+    if n & (n - 1):
+        raise ConfigError(f"config.sensitivity.base_samples = {n!r}: must be a power of two (2, 4, 8, ... 65536), "
+                          "which the Sobol sequence needs for its balance properties")
+    levels = settings["morris"]["levels"]
+    if levels % 2:
+        raise ConfigError(f"config.sensitivity.morris.levels = {levels!r}: must be an even number from 2 to 100 "
+                          "(odd levels make the Morris steps unsymmetric)")
+
+
+def _check_bem(config: Mapping[str, Any]) -> None:
+    """Cross-key checks of ``config.bem`` (surface names, seeds, level count, library present)."""
+    from roughgear.contact.bem import BEM_LIBRARY, bem_available
+
+    bem = config["bem"]
+    if bem["enabled"] is True and not bem_available():
+        raise ConfigError(
+            f"config.bem.enabled = true: the BEM library {BEM_LIBRARY} is not installed; "
+            "install the extra (pip install -e '.[bem]') or set enabled: auto or false")
+    names = surface_names(config)
+    for index, name in enumerate(bem["surfaces"] or []):
+        if name not in names:
+            raise ConfigError(f"config.bem.surfaces[{index}] = {name!r}: no such surface; known: {', '.join(names)}")
+    for index, seed in enumerate(bem["seeds"]):
+        for name in bem_surfaces(config):
+            realisations = int(surface_parameters(config, name)["realisations"])
+            if seed >= realisations:
+                raise ConfigError(f"config.bem.seeds[{index}] = {seed!r}: must be < {realisations}, the "
+                                  f"realisations of surface {name!r} (0 <= seed < realisations)")
+    if bem["levels"] is not None and bem["levels"] > config["contact"]["levels"]:
+        raise ConfigError(f"config.bem.levels = {bem['levels']!r}: must be between 2 and "
+                          f"config.contact.levels = {config['contact']['levels']!r} (or null = every level)")
+
+
+def bem_surfaces(config: Mapping[str, Any]) -> list[str]:
+    """Surfaces of the BEM cross-check: ``config.bem.surfaces``, or every grade when null."""
+    return list(config["bem"]["surfaces"] or config["surfaces"])
+
+
+def bem_enabled(config: Mapping[str, Any]) -> bool:
+    """Whether the BEM outputs are targets: ``enabled`` true, or auto with the library installed."""
+    from roughgear.contact.bem import bem_available
+
+    enabled = config["bem"]["enabled"]
+    return enabled is True or (enabled == "auto" and bem_available())
 
 
 def read_config_file(path: str | Path) -> dict[str, Any]:
@@ -354,6 +447,8 @@ def surface_parameters(config: Mapping[str, Any], name: str) -> dict[str, Any]:
     ``Ra_measured`` (m, or None) and every key of the schema's surface parameters.
     """
     defaults = config["surface_defaults"]
+    if name in config["surfaces"] and "topography" in config["surfaces"][name]:
+        return _measured_surface_parameters(config["surfaces"][name], defaults)
     if name in config["surfaces"]:
         own = config["surfaces"][name]
         params = {key: own.get(key, defaults[key]) for key in _SURFACE_KEYS}
@@ -379,6 +474,42 @@ def surface_parameters(config: Mapping[str, Any], name: str) -> dict[str, Any]:
         params["Ra_measured"] = case.get("Ra_measured")
         return params
     raise ConfigError(f"surface {name!r}: no such surface or specimen; known: {', '.join(surface_names(config))}")
+
+
+def is_measured(config: Mapping[str, Any], name: str) -> bool:
+    """Whether surface ``name`` is read from a topography file (not generated by Eq. 1)."""
+    return "topography" in config["surfaces"].get(name, {})
+
+
+def _measured_surface_parameters(own: Mapping[str, Any], defaults: Mapping[str, Any]) -> dict[str, Any]:
+    """Parameters of a measured surface: the file's geometry and fitted D3, G3 (read once)."""
+    spec = {key: own["topography"].get(key) for key in sorted(own["topography"])}
+    grid_points = int(own.get("grid_points", defaults["grid_points"]))
+    scan = _read_measured(json.dumps(spec, sort_keys=True), grid_points, *_file_stamp(spec["file"]))
+    params = {key: defaults[key] for key in _SURFACE_KEYS}
+    params.update(
+        grid_points=grid_points, gamma=float(own.get("gamma", defaults["gamma"])), realisations=1,
+        sample_length=scan.sample_length, fractal_dimension=scan.fractal_dimension,
+        fractal_roughness=scan.fractal_roughness, Ra_measured=own.get("Ra_measured"),
+        topography=spec, source=scan.source,
+    )
+    return params
+
+
+def _file_stamp(path: str) -> tuple[str, int, int]:
+    try:
+        stat = Path(path).stat()
+    except OSError:
+        return (str(Path(path).resolve()), -1, -1)
+    return (str(Path(path).resolve()), stat.st_mtime_ns, stat.st_size)
+
+
+@functools.lru_cache(maxsize=32)
+def _read_measured(spec_json: str, grid_points: int, path: str, mtime: int, size: int):
+    """The :class:`~roughgear.topography.MeasuredTopography` of a spec (cached per file state)."""
+    from roughgear.topography import measured_topography
+
+    return measured_topography(json.loads(spec_json), grid_points)
 
 
 def surface_names(config: Mapping[str, Any]) -> list[str]:

@@ -14,7 +14,8 @@ Tables and their key columns (see ``docs/results.md`` for the units of every col
 - ``mesh`` (surface, seed, contact_model, torque_Nm): quasi-static mesh stiffness over a cycle;
 - ``dynamics`` (surface, seed, operating_point): the scalar results of every dynamics run;
 - ``maps`` (map, variable): any gathered parameter maps in a generic long format;
-- ``validation`` (check, surface): Table 2 and the specimen check, in long format.
+- ``validation`` (check, surface): Table 2 and the specimen check, in long format;
+- ``sensitivity_indices`` (method, output, parameter, index): Sobol and Morris indices.
 """
 
 from __future__ import annotations
@@ -46,6 +47,7 @@ __all__ = [
     "mesh_table",
     "surfaces_table",
     "validation_table",
+    "sensitivity_indices_table",
     "write_database",
 ]
 
@@ -82,6 +84,10 @@ TABLE_COLUMNS: dict[str, dict[str, str]] = {
         "check": "object", "surface": "object", "model": "object", "quantity": "object",
         "value": "float64", "status": "object",
     },
+    "sensitivity_indices": {
+        "method": "object", "output": "object", "parameter": "object", "index": "object",
+        "value": "float64", "confidence": "float64", "units": "object",
+    },
 }
 
 #: Columns indexed in each table (the ones queries filter on).
@@ -92,6 +98,7 @@ KEY_COLUMNS: dict[str, tuple[str, ...]] = {
     "dynamics": ("surface", "seed", "operating_point"),
     "maps": ("map", "variable"),
     "validation": ("check", "surface"),
+    "sensitivity_indices": ("method", "output", "parameter", "index"),
 }
 
 #: Shared coordinate names of the maps renamed to carry their unit: name -> (column, units).
@@ -204,6 +211,7 @@ _SURFACE_ATTRIBUTES = {
     "Sku": "Sku",
     "Ra_expected": "Ra_expected_m",
     "base_seed": "base_seed",
+    "source": "source",  # a measured surface: file name and sha256 checksum
 }
 _SURFACE_REQUIRED = ("fractal_dimension", "fractal_roughness", "sample_length", "Ra", "Sq")
 
@@ -224,7 +232,8 @@ def surfaces_table(surfaces: Iterable[xr.Dataset], asperities: Iterable[xr.Datas
     pandas.DataFrame
         Columns surface, seed, fractal_dimension, fractal_roughness_m, sample_length_m,
         Ra_m, Sq_m (m), n_asperities (NULL without a catalogue), then grid_spacing_m,
-        Sp_m, Sv_m, Sz_m, Ra_expected_m (m), Ssk, Sku (-), base_seed, n_unlabelled.
+        Sp_m, Sv_m, Sz_m, Ra_expected_m (m), Ssk, Sku (-), base_seed, source (the roughgear
+        version, or a measured surface's file name and checksum), n_unlabelled.
 
     Raises
     ------
@@ -578,6 +587,58 @@ def validation_table(table2: pd.DataFrame | None = None,
     return _plain_objects(frame)
 
 
+#: Index variables of ``results/maps/sobol.nc``: (method, index, value variable, confidence variable or None).
+_SENSITIVITY_INDICES = (
+    ("sobol", "S1", "S1", "S1_conf"),
+    ("sobol", "ST", "ST", "ST_conf"),
+    ("morris", "mu", "morris_mu", None),
+    ("morris", "mu_star", "morris_mu_star", "morris_mu_star_conf"),
+    ("morris", "sigma", "morris_sigma", None),
+)
+
+
+def sensitivity_indices_table(indices: xr.Dataset | None) -> pd.DataFrame:
+    """Sobol and Morris indices of ``results/maps/sobol.nc``, one row per method, output,
+    parameter and index.
+
+    Parameters
+    ----------
+    indices : xarray.Dataset or None
+        Variables ``S1``, ``S1_conf``, ``ST``, ``ST_conf``, ``morris_mu``,
+        ``morris_mu_star``, ``morris_sigma``, ``morris_mu_star_conf`` over (output,
+        parameter); None gives the empty table.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns method (``sobol``, ``morris``), output, parameter, index (``S1``, ``ST``,
+        ``mu``, ``mu_star``, ``sigma``), value, confidence (the bootstrap half-width at
+        the file's ``conf_level``; NULL for mu and sigma, which have none) and units
+        (``1``: Sobol indices, and Morris statistics relative to the output's mean).
+
+    Raises
+    ------
+    DataError
+        If a variable is missing.
+    """
+    if indices is None:
+        return empty_table("sensitivity_indices")
+    _require(indices, [v for _, _, value, conf in _SENSITIVITY_INDICES for v in (value, conf) if v])
+    frames = []
+    for method, index, value, conf in _SENSITIVITY_INDICES:
+        da = indices[value].transpose("output", "parameter")
+        frame = da.to_dataframe(name="value").reset_index()[["output", "parameter", "value"]]
+        frame["confidence"] = (indices[conf].transpose("output", "parameter").values.ravel()
+                               if conf else np.nan)
+        frame.insert(0, "method", method)
+        frame.insert(3, "index", index)
+        frame["units"] = str(da.attrs.get("units", "1"))
+        frames.append(frame)
+    frame = _finish("sensitivity_indices", frames, KEY_COLUMNS["sensitivity_indices"])
+    frame["confidence"] = frame["confidence"].astype("float64")
+    return frame
+
+
 # --------------------------------------------------------------------------- files
 
 
@@ -614,7 +675,8 @@ def build_tables(*, surfaces: Sequence[PathType] = (), asperities: Sequence[Path
                  contact: Sequence[PathType] = (), quasi_static: Sequence[PathType] = (),
                  dynamics: Sequence[PathType] = (), maps: Mapping[str, PathType] | None = None,
                  table2: PathType | None = None,
-                 specimens: PathType | None = None) -> dict[str, pd.DataFrame]:
+                 specimens: PathType | None = None,
+                 sensitivity: PathType | None = None) -> dict[str, pd.DataFrame]:
     """Read the per-job output files and return every database table.
 
     Parameters
@@ -625,12 +687,15 @@ def build_tables(*, surfaces: Sequence[PathType] = (), asperities: Sequence[Path
         Map name -> netCDF file, flattened by :func:`maps_table`.
     table2, specimens : path-like, optional
         The validation CSVs, stacked by :func:`validation_table`.
+    sensitivity : path-like, optional
+        ``results/maps/sobol.nc``, flattened by :func:`sensitivity_indices_table`.
 
     Returns
     -------
     dict of str to pandas.DataFrame
-        The tables surfaces, contact, mesh, dynamics, maps and validation; a table whose
-        inputs are absent is empty but has its required columns.
+        The tables surfaces, contact, mesh, dynamics, maps, validation and
+        sensitivity_indices; a table whose inputs are absent is empty but has its
+        required columns.
 
     Raises
     ------
@@ -652,6 +717,11 @@ def build_tables(*, surfaces: Sequence[PathType] = (), asperities: Sequence[Path
         None if table2 is None else _read_csv(table2),
         None if specimens is None else _read_csv(specimens),
     )
+    if sensitivity is None:
+        tables["sensitivity_indices"] = sensitivity_indices_table(None)
+    else:
+        with _open(sensitivity) as ds:
+            tables["sensitivity_indices"] = sensitivity_indices_table(ds.load())
     for name, frame in tables.items():
         logger.info("table %s: %d rows, %d columns", name, len(frame), frame.shape[1])
     return tables

@@ -21,7 +21,8 @@ from roughgear.io import atomic_path  # noqa: E402
 
 __all__ = ["contact_stiffness_figure", "asperity_scales_figure", "relative_error_figure", "mesh_cycle_figure",
            "mesh_stiffness_factors_figure", "max_mesh_stiffness_maps_figure", "vibration_maps_figure",
-           "grade_contact_figure"]
+           "grade_contact_figure", "sobol_indices_figure", "bem_contact_figure",
+           "measured_vibration_figure"]
 
 COLOURS = {"proposed": "tab:red", "traditional": "tab:blue"}
 
@@ -317,4 +318,111 @@ def vibration_maps_figure(fig22: xr.Dataset, path: str | Path) -> None:
         ax.set_xlabel(_AXIS_LABELS["fractal_roughness"])
         ax.set_ylabel(_AXIS_LABELS["fractal_dimension"])
         ax.set_title(label)
+    _save(fig, path)
+
+
+def measured_vibration_figure(summary: xr.Dataset, comparison: pd.DataFrame, path: str | Path) -> None:
+    """Paper Figs. 16-17 with measured points: RMS against torque and against speed.
+
+    Lines: simulated RMS per grade (mean over seeds, bars one standard deviation) over the
+    load sweep (the most common speed) and the speed sweep (the most common torque) of
+    :func:`operating_point_groups`. Markers: the measured RMS of ``comparison`` (the
+    ``results/validation/vibration.csv`` table), in the grade's colour where the file is
+    that grade's, black where one file serves every grade of the point.
+    """
+    at_speed, at_torque = operating_point_groups(summary)
+    measured = comparison[comparison["metric"] == "rms"]
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    for ax, points, along in ((axes[0], at_speed, "torque"), (axes[1], at_torque, "speed")):
+        column = "torque_N_m" if along == "torque" else "speed_rpm"
+        x = summary[along].sel(operating_point=list(points)).values
+        colours = {}
+        for name in summary["surface"].values:
+            values = summary["rms_acceleration"].sel(surface=name, operating_point=list(points))
+            line = ax.errorbar(x, values.mean("seed").values, yerr=values.std("seed").values, marker="o",
+                               capsize=3, label=f"{name} simulated")
+            colours[str(name)] = line.lines[0].get_color()
+        shown = measured[measured["operating_point"].isin(list(points))]
+        shared_label = True
+        for (point, _), group in shown.groupby(["operating_point", "measured_file"], sort=True):
+            if group["grade"].nunique() > 1:
+                ax.plot(group[column].iloc[:1], group["measured_m_s2"].iloc[:1], "D", color="k", markersize=8,
+                        label="measured (all grades)" if shared_label else None)
+                shared_label = False
+            else:
+                grade = str(group["grade"].iloc[0])
+                ax.plot(group[column], group["measured_m_s2"], "D", color=colours.get(grade, "k"), markersize=8,
+                        markerfacecolor="none", markeredgewidth=1.5, label=f"{grade} measured ({point})")
+        fixed = "speed" if along == "torque" else "torque"
+        value = float(summary[fixed].sel(operating_point=points[0])) if len(points) else float("nan")
+        ax.set_xlabel("input torque (N m)" if along == "torque" else "input speed (rpm)")
+        ax.set_ylabel("RMS vertical acceleration of the driving gear (m/s$^2$)")
+        ax.set_title(f"({'a' if along == 'torque' else 'b'}) at {fixed} {value:g} "
+                     f"{'rpm' if fixed == 'speed' else 'N m'}", fontsize=10)
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7)
+    _save(fig, path)
+
+
+def sobol_indices_figure(indices: xr.Dataset, ranking: pd.DataFrame, path: str | Path) -> None:
+    """Global sensitivity: S1 and ST with their bootstrap intervals per output, and Morris mu*.
+
+    One panel per output (``max_mesh_stiffness``, ``rms_acceleration``) with the first-
+    and total-order Sobol indices of each parameter (error bars: the bootstrap confidence
+    half-widths) and, above each pair of bars, the parameter's one-at-a-time rank of
+    ``ranking`` (``results/validation/sensitivity_ranking.csv``); a last panel with the
+    Morris mu* of both outputs (relative to the output's mean, error bars the bootstrap
+    interval of mu*).
+    """
+    parameters = [str(p) for p in indices["parameter"].values]
+    outputs = [str(o) for o in indices["output"].values]
+    x = np.arange(len(parameters))
+    fig, axes = plt.subplots(1, len(outputs) + 1, figsize=(4.6 * (len(outputs) + 1), 4.2))
+    for ax, output in zip(axes, outputs):
+        sel = indices.sel(output=output)
+        ax.bar(x - 0.2, sel["S1"].values, 0.4, yerr=sel["S1_conf"].values, capsize=3, label="S1 (first order)")
+        ax.bar(x + 0.2, sel["ST"].values, 0.4, yerr=sel["ST_conf"].values, capsize=3, label="ST (total)")
+        rows = ranking[ranking["output"] == output].set_index("parameter")
+        top = np.nanmax(sel["ST"].values + sel["ST_conf"].values)
+        for i, p in enumerate(parameters):
+            if p in rows.index:
+                ax.text(x[i], 1.05 * top, f"OAT #{int(rows.loc[p, 'rank_oat'])}", ha="center", fontsize=8)
+        ax.set_xticks(x, [p.replace("_", "\n") for p in parameters], fontsize=8)
+        ax.set_ylabel("Sobol index (1)")
+        ax.set_ylim(min(0.0, float(np.nanmin(sel["S1"].values - sel["S1_conf"].values))), 1.2 * top)
+        ax.set_title(output.replace("_", " "), fontsize=10)
+        ax.axhline(0.0, color="k", linewidth=0.5)
+        ax.legend(fontsize=7)
+    ax = axes[-1]
+    width = 0.8 / len(outputs)
+    for j, output in enumerate(outputs):
+        sel = indices.sel(output=output)
+        ax.bar(x - 0.4 + width * (j + 0.5), sel["morris_mu_star"].values, width, yerr=sel["morris_mu_star_conf"].values,
+               capsize=3, label=output.replace("_", " "))
+    ax.set_xticks(x, [p.replace("_", "\n") for p in parameters], fontsize=8)
+    ax.set_ylabel("Morris mu* / output mean (1)")
+    ax.set_title("Morris screening", fontsize=10)
+    ax.legend(fontsize=7)
+    _save(fig, path)
+
+
+def bem_contact_figure(pairs: Mapping[str, tuple[xr.Dataset, xr.Dataset]], path: str | Path) -> None:
+    """BEM stiffness K(P) (points) beside the proposed and traditional curves, one panel per surface.
+
+    ``pairs`` maps a panel label to (BEM dataset, contact-stage dataset) of one surface and seed.
+    """
+    n = max(len(pairs), 1)
+    fig, axes = plt.subplots(1, n, figsize=(4.2 * n, 4.0), squeeze=False)
+    for ax, (label, (bem, contact)) in zip(axes[0], pairs.items()):
+        for model in ("proposed", "traditional"):
+            ax.loglog(contact["load"].sel(model=model).values, contact["stiffness"].sel(model=model).values,
+                      color=COLOURS[model], label=model if model == "proposed" else
+                      f"traditional ({contact.attrs['traditional_variant']})")
+        kind = "elastic-plastic" if int(bem.attrs["plasticity"]) else "elastic"
+        ax.loglog(bem["load"].values, bem["stiffness"].values, "ko", markersize=4, label=f"BEM ({kind})")
+        ax.set_title(label, fontsize=10)
+        ax.set_xlabel("normal load P (N)")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7)
+    axes[0][0].set_ylabel("normal contact stiffness K (N/m)")
     _save(fig, path)

@@ -138,7 +138,7 @@ def read(table: str, database: PathType = DEFAULT_DATABASE, **filters: Any) -> p
     ----------
     table : str
         One of :func:`tables` (``surfaces``, ``contact``, ``mesh``, ``dynamics``, ``maps``,
-        ``validation``).
+        ``validation``, ``sensitivity_indices``).
     database : path-like
         The result database; default ``results/roughgear.sqlite``.
     **filters

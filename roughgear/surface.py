@@ -45,6 +45,7 @@ __all__ = [
     "ra_closed_form",
     "fit_fractal_roughness",
     "fit_fractal_dimension",
+    "fit_fractal_parameters",
     "radial_band_power",
     "profile_to_surface_roughness",
 ]
@@ -413,15 +414,76 @@ def fit_fractal_dimension(
     float
         Estimated D3.
     """
-    centres, power = radial_band_power(height, spacing)
+    return fit_fractal_parameters(height, spacing, wavenumber_range)[0]
+
+
+def fit_fractal_parameters(
+    height: NDArray[np.float64],
+    spacing: float,
+    wavenumber_range: tuple[float, float] | None = None,
+    bands_per_octave: float = 2.0,
+) -> tuple[float, float, tuple[float, float]]:
+    r"""Fractal dimension D3 and roughness G3 (m) of a height map from its power spectrum.
+
+    D3 comes from the slope of the band power (:func:`fit_fractal_dimension`). G3 comes
+    from its level: the terms of Eq. 1 have variance :math:`C_0^2\gamma^{2(D_3-3)n}/2`
+    each, M of them per :math:`\ln\gamma` of wavenumber, so with
+    :math:`C_0^2 = L^2 (G/L)^{2(D_3-2)}\ln\gamma/M` the height variance per logarithmic
+    band of width :math:`\Delta\ln q` is
+
+    .. math:: \sigma^2_\text{band}(q) = \frac{\Delta\ln q}{2}\,G^{2(D_3-2)}
+              \left(\frac{q}{2\pi}\right)^{2(D_3-3)},
+
+    independent of L, gamma and M (the continuous-spectrum form of reference A.3). The
+    fitted line's intercept then gives G3. G3 inherits the error of D3 amplified by
+    1/(2(D3-2)): on one W-M realisation at 512 x 512 a D3 error of 0.04 moves G3 by a
+    factor of about 2 (tests/test_topography.py); with the true D3 the level alone gives G3
+    within 10-35 % (the window's leakage lifts the band power slightly).
+
+    Parameters
+    ----------
+    height : ndarray, shape (Ny, Nx)
+        Heights in m.
+    spacing : float
+        Grid spacing in m.
+    wavenumber_range : (float, float), optional
+        Bands used, rad/m; default as :func:`fit_fractal_dimension` (two octaves at
+        N = 128, three at 256: smaller grids need an explicit range).
+    bands_per_octave : float
+        Resolution of the logarithmic bands (:func:`radial_band_power`).
+
+    Returns
+    -------
+    fractal_dimension : float
+        D3.
+    fractal_roughness : float
+        G3 in m.
+    wavenumber_range : (float, float)
+        The range actually used, rad/m.
+
+    Raises
+    ------
+    ValueError
+        If fewer than 3 bands fall in the range, or the slope gives D3 outside (2, 3).
+    """
+    centres, power = radial_band_power(height, spacing, bands_per_octave)
+    variance = power / np.size(height)  # radial_band_power sums |FFT|^2 / sum(w^2)
     n = max(np.shape(height))
     if wavenumber_range is None:
         wavenumber_range = (4 * 2 * np.pi / (n * spacing), 0.25 * np.pi / spacing)
-    keep = (centres >= wavenumber_range[0]) & (centres <= wavenumber_range[1]) & (power > 0)
+    keep = (centres >= wavenumber_range[0]) & (centres <= wavenumber_range[1]) & (variance > 0)
     if np.count_nonzero(keep) < 3:
-        raise ValueError("fewer than 3 wavenumber bands in the fit range")
-    slope = np.polyfit(np.log(centres[keep]), np.log(power[keep]), 1)[0]
-    return float((slope + 6.0) / 2.0)
+        raise ValueError(f"fewer than 3 wavenumber bands in the fit range on a {n} x {n} grid "
+                         "(the default range needs N >= 128)")
+    slope, intercept = np.polyfit(np.log(centres[keep]), np.log(variance[keep]), 1)
+    dimension = float((slope + 6.0) / 2.0)
+    if not 2.0 < dimension < 3.0:
+        raise ValueError(f"the spectrum's slope {slope:.4g} gives D3 = {dimension:.4g}, outside (2, 3): "
+                         "not a self-affine surface in the fitted wavenumber range")
+    width = np.log(2.0) / bands_per_octave
+    log_g = (intercept - np.log(width / 2.0) + 2.0 * (dimension - 3.0) * np.log(2.0 * np.pi)) / (
+        2.0 * (dimension - 2.0))
+    return dimension, float(np.exp(log_g)), (float(wavenumber_range[0]), float(wavenumber_range[1]))
 
 
 def _detrend_plane(z: NDArray[np.float64]) -> NDArray[np.float64]:

@@ -120,3 +120,20 @@ def test_missing_or_malformed_config_file(tmp_path):
     bad.write_text("surfaces: [unclosed\n")
     with pytest.raises(ConfigError, match="not valid YAML"):
         load_config(bad)
+
+
+def test_unknown_key_beside_valid_ones_is_named_and_the_allowed_keys_listed():
+    """The if/then/else of a surface (W-M or measured) must not blame a valid key."""
+    config = copy.deepcopy(GOOD)
+    config["surfaces"]["g"]["Ra_measured"] = 4e-7
+    config["surfaces"]["g"]["bogus"] = 1
+    with pytest.raises(ConfigError) as info:
+        validate_config(config)
+    message = str(info.value)
+    assert message.startswith("config.surfaces.g.bogus: unknown key 'bogus'; allowed keys here: ")
+    assert "Ra_measured" in message and "fractal_dimension" in message
+    measured = copy.deepcopy(GOOD)
+    measured["surfaces"]["m"] = {"topography": {"file": "x.x3p"}, "fractal_dimension": 2.5}
+    with pytest.raises(ConfigError, match=r"^config\.surfaces\.m\.fractal_dimension: unknown key 'fractal_dimension'; "
+                                          r"allowed keys here: Ra_measured, gamma, grid_points, topography$"):
+        validate_config(measured)

@@ -205,7 +205,8 @@ def built(inputs, tmp_path_factory):
 def test_every_table_and_required_column_is_in_the_file(built):
     _, path = built
     assert results.tables(path) == sorted(database.TABLE_COLUMNS)
-    assert set(results.tables(path)) == {"surfaces", "contact", "mesh", "dynamics", "maps", "validation"}
+    assert set(results.tables(path)) == {"surfaces", "contact", "mesh", "dynamics", "maps", "validation",
+                                         "sensitivity_indices"}
     for table, required in database.TABLE_COLUMNS.items():
         missing = set(required) - set(results.columns(table, path))
         assert not missing, (table, missing)

@@ -33,3 +33,13 @@ maps:
   fractal_roughness: [1.0e-10, 1.0e-9]
   realisations: 2
   surface: {grid_points: 64}
+
+sensitivity:
+  base_samples: 8               # 6 N = 48 Sobol runs
+  morris: {trajectories: 4, levels: 4}   # 5 r = 20 Morris runs
+  batch_size: 40                # 68 runs in 2 batch jobs
+  num_resamples: 100
+  # bounds: the maps grids' extents (the default)
+
+bem:
+  levels: 6

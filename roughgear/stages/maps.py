@@ -40,7 +40,8 @@ from roughgear.stages.dynamics import dynamics_job
 from roughgear.stages.mesh import mesh_job
 from roughgear.stages.surfaces import surface_height, surface_spec
 
-__all__ = ["map_part_job", "maps_gather_job", "sensitivity_table", "recommendation_table"]
+__all__ = ["map_part_job", "maps_gather_job", "point_dynamics", "point_tables", "recommendation_table",
+           "sensitivity_table"]
 
 SWEEPS = ("torque", "speed")
 
@@ -75,6 +76,56 @@ def _contact_dataset(cat: asperity.AsperityCatalogue, *, model: str, material: M
     )
     ds.attrs.update(nominal_area=curve.nominal_area, patch_area=curve.patch_area)
     return ds
+
+
+def point_tables(catalogue: asperity.AsperityCatalogue, spec: surface.SurfaceSpec, *, model: str,
+                 material: Mapping[str, float], contact: Mapping[str, Any], eq5_factor: int,
+                 gear: Mapping[str, Any], mesh_params: Mapping[str, Any], surface_name: str,
+                 seed: int) -> xr.Dataset:
+    """Mesh-stiffness tables of one map point: contact curve of ``model`` -> stage-4 tables.
+
+    Parameters
+    ----------
+    catalogue : AsperityCatalogue
+        Asperity catalogue of the point's surface (G already applied, e.g. by scaling).
+    spec : SurfaceSpec
+        The point's surface specification (D3, G3, L, grid).
+    model : str
+        Contact model of the dynamics (``proposed``, ``traditional``, ``hertz``).
+    material, contact, gear, mesh_params : mapping
+        Config slices of the contact and mesh stages.
+    eq5_factor : int
+        Factor of Eq. 5.
+    surface_name : str
+        Label recorded in the tables' attributes.
+    seed : int
+        Realisation, recorded in the tables' attributes.
+
+    Returns
+    -------
+    xarray.Dataset
+        The stage-4 tables of ``model`` only (:func:`roughgear.stages.mesh.mesh_job`).
+    """
+    curves = _contact_dataset(catalogue, model=model, material=material, contact=contact, spec=spec,
+                              eq5_factor=eq5_factor)
+    curves.attrs.update(surface=surface_name, seed=seed)
+    return mesh_job(curves, gear=gear, material=material, mesh_params=mesh_params,
+                    sample_length=spec.sample_length, models=(model,))
+
+
+def point_dynamics(tables: xr.Dataset, *, torque: float, speed_rpm: float, gear: Mapping[str, Any],
+                   dynamics: Mapping[str, Any]) -> xr.Dataset:
+    """Steady-state dynamics of one map point at (``torque`` N m, ``speed_rpm``).
+
+    Returns
+    -------
+    xarray.Dataset
+        :func:`roughgear.stages.dynamics.dynamics_job` output; ``max_mesh_stiffness``
+        (N m-1) and ``rms_acceleration`` (m s-2) are the map metrics.
+    """
+    return dynamics_job(tables, gear=gear, dynamics=dynamics,
+                        operating_point={"torque": float(torque), "speed_rpm": float(speed_rpm)},
+                        name=f"T{torque:g}_S{speed_rpm:g}")
 
 
 def map_part_job(*, dimension_index: int, seed: int, base_seed: int, maps: Mapping[str, Any],
@@ -136,16 +187,12 @@ def map_part_job(*, dimension_index: int, seed: int, base_seed: int, maps: Mappi
     for j, g in enumerate(roughness):
         spec = surface_spec(dict(reference, fractal_roughness=float(g)))
         catalogue = catalogue0.scaled((g / roughness[0]) ** (dimension - 2.0))
-        curves = _contact_dataset(catalogue, model=model, material=material, contact=contact, spec=spec,
-                                  eq5_factor=eq5_factor)
-        curves.attrs.update(surface=f"map_D{dimension_index}_G{j}", seed=seed)
-        tables = mesh_job(curves, gear=gear, material=material, mesh_params=mesh_params,
-                          sample_length=spec.sample_length, models=(model,))
+        tables = point_tables(catalogue, spec, model=model, material=material, contact=contact,
+                              eq5_factor=eq5_factor, gear=gear, mesh_params=mesh_params,
+                              surface_name=f"map_D{dimension_index}_G{j}", seed=seed)
 
         def run(torque: float, speed: float) -> xr.Dataset:
-            return dynamics_job(tables, gear=gear, dynamics=dynamics,
-                                operating_point={"torque": float(torque), "speed_rpm": float(speed)},
-                                name=f"T{torque:g}_S{speed:g}")
+            return point_dynamics(tables, torque=torque, speed_rpm=speed, gear=gear, dynamics=dynamics)
 
         result = run(base["torque"], base["speed_rpm"])
         for m in metrics:

@@ -11,7 +11,7 @@ import xarray as xr
 from roughgear import surface
 from roughgear.io import check_finite, provenance_attributes
 
-__all__ = ["surface_rng", "surface_spec", "surface_height", "surface_job"]
+__all__ = ["surface_rng", "surface_spec", "surface_height", "surface_job", "measured_surface_job"]
 
 
 def surface_rng(base_seed: int, seed: int) -> np.random.Generator:
@@ -88,4 +88,62 @@ def surface_job(params: Mapping[str, Any], seed: int, base_seed: int, name: str 
     )
     ds.attrs["length_unit"] = "m (fractal_roughness, sample_length, grid_spacing, cutoff_length, Ra, Sq, Sp, Sv, Sz, Ra_expected)"
     check_finite(ds, f"surface {name} seed {seed}")
+    return ds
+
+
+def measured_surface_job(params: Mapping[str, Any], name: str = "") -> xr.Dataset:
+    """Stage 1 for a measured surface: the scan on the asperity stage's grid, as a dataset.
+
+    The same contract as :func:`surface_job` (one realisation, seed 0), so every later
+    stage runs on it unchanged; D3 and G3 are fitted from the patch's power spectrum
+    (:func:`roughgear.topography.measured_topography`), and ``gamma`` (which only the
+    traditional comparator and the Eq. 6 scale use) comes from the config.
+
+    Parameters
+    ----------
+    params : mapping
+        ``topography`` (the config's file spec), ``grid_points`` and ``gamma``.
+    name : str
+        Surface name, recorded as an attribute.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``height(y, x)`` in m above the mean plane; attributes as :func:`surface_job`
+        without the W-M series' own (``ridges``, ``n_max``, ``Ra_expected``), plus
+        ``source`` (file name and SHA-256 of its bytes), ``file_format``,
+        ``scan_pixels_y``, ``scan_pixels_x``, ``scan_spacing_y``, ``scan_spacing_x`` (m),
+        ``grid_mode``, ``detrend``, ``fit_wavenumber_min``, ``fit_wavenumber_max`` (rad/m).
+
+    Raises
+    ------
+    roughgear.errors.DataError
+        If the file cannot be used (see :func:`roughgear.topography.read_height_map`).
+    """
+    from roughgear.topography import measured_topography
+
+    spec = dict(params["topography"])
+    scan = measured_topography(spec, int(params["grid_points"]))
+    coords = surface.grid(scan.sample_length, scan.height.shape[0])
+    ds = xr.Dataset(
+        {"height": (("y", "x"), scan.height, {"units": "m", "long_name": "measured height above the mean plane"})},
+        coords={
+            "x": ("x", coords, {"units": "m", "long_name": "position along x"}),
+            "y": ("y", coords, {"units": "m", "long_name": "position along y"}),
+        },
+    )
+    ds.attrs.update(provenance_attributes(f"measured rough surface {name}", dict(params)))
+    ds.attrs.update(
+        source=scan.source, surface=name, seed=0, measured=1, file_format=scan.file_format,
+        fractal_dimension=scan.fractal_dimension, fractal_roughness=scan.fractal_roughness,
+        sample_length=scan.sample_length, grid_spacing=scan.spacing, gamma=float(params["gamma"]),
+        scan_pixels_y=scan.scan_shape[0], scan_pixels_x=scan.scan_shape[1],
+        scan_spacing_y=scan.scan_spacing[0], scan_spacing_x=scan.scan_spacing[1],
+        grid_mode=str(spec.get("grid", "crop")), detrend=str(spec.get("detrend", "plane")),
+        fit_wavenumber_min=scan.fit_wavenumbers[0], fit_wavenumber_max=scan.fit_wavenumbers[1],
+        **surface.roughness_parameters(scan.height),
+    )
+    ds.attrs["length_unit"] = ("m (fractal_roughness, sample_length, grid_spacing, scan_spacing_*, Ra, Sq, Sp, "
+                               "Sv, Sz); rad/m (fit_wavenumber_*)")
+    check_finite(ds, f"measured surface {name}")
     return ds

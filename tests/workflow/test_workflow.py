@@ -60,6 +60,27 @@ def test_contact_curves_summaries_validation_and_figures(completed_run):
         assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
+def test_bem_cross_check_curves_comparison_and_figure(completed_run):
+    pytest.importorskip("ContactMechanics")
+    config = load_config(TEST_CONFIG)
+    assert config["bem"]["enabled"] == "auto"  # auto with the library installed: the outputs are targets
+    for name in config["surfaces"]:  # bem.surfaces null = every grade, seed 0
+        bem = xr.open_dataset(completed_run / f"results/contact/{name}/seed0_bem.nc")
+        assert bem.sizes["level"] == config["bem"]["levels"]
+        for var in bem.variables.values():
+            assert "units" in var.attrs and "long_name" in var.attrs
+        assert np.all(np.diff(bem["load"].values) > 0) and np.all(bem["stiffness"].values >= 0)
+        assert bem["stiffness"].values[-1] > 0
+        assert not (completed_run / f"results/contact/{name}/seed1_bem.nc").exists()
+    table = pd.read_csv(completed_run / "results/validation/bem_comparison.csv")
+    assert set(table["surface"]) == set(config["surfaces"])
+    assert set(table["model"]) == {"proposed", "traditional"}
+    assert np.all(np.isfinite(table.loc[table["model"] == "proposed", "mean_relative_difference"]))
+    np.testing.assert_allclose(table["load_high_N"], 10 * table["load_low_N"], rtol=1e-9)
+    png = completed_run / "results/figures/contact_bem.png"
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
 def test_mesh_tables_and_quasi_static_for_every_grade(completed_run):
     config = load_config(TEST_CONFIG)
     for name in config["surfaces"]:
@@ -103,6 +124,11 @@ def test_changing_one_grade_reruns_only_that_grade(completed_run, tmp_path):
     expected |= {f"results/figures/fig{n}_{name}.png" for n, name in
                  ((15, "acceleration"), (16, "rms_load"), (17, "rms_speed"), (18, "spectra_speed"),
                   (19, "spectra_load"))}
+    from roughgear.contact.bem import bem_available
+
+    if bem_available():  # the BEM cross-check solves grade 6 seed 0 and gathers it
+        expected |= {"results/contact/grade6/seed0_bem.nc", "results/validation/bem_comparison.csv",
+                     "results/figures/contact_bem.png"}
     assert planned_outputs(changed.stdout) == expected
 
 
@@ -244,6 +270,30 @@ def test_map_datasets_and_conclusions(completed_run):
     assert recommendation["recommended_fractal_dimension"].iloc[0] in config["maps"]["fractal_dimension"]
 
 
+def test_global_sensitivity_dataset_figure_and_database_table(completed_run):
+    from roughgear import results
+
+    config = load_config(TEST_CONFIG)["sensitivity"]
+    indices = xr.open_dataset(completed_run / "results/maps/sobol.nc")
+    assert set(indices["output"].values) == {"max_mesh_stiffness", "rms_acceleration"}
+    assert set(indices["parameter"].values) == {"torque", "speed", "fractal_dimension", "fractal_roughness"}
+    assert indices.attrs["n_sobol"] == 6 * config["base_samples"]
+    assert indices.attrs["n_morris"] == 5 * config["morris"]["trajectories"]
+    for name in ("S1", "S1_conf", "ST", "ST_conf", "morris_mu_star", "morris_mu_star_conf"):
+        assert np.all(np.isfinite(indices[name].values)), name
+        assert indices[name].attrs["units"] == "1"
+    assert np.all(indices["ST_conf"].values >= 0) and np.all(indices["morris_mu_star"].values >= 0)
+    ranking = pd.read_csv(completed_run / "results/validation/sensitivity_ranking.csv")
+    assert len(ranking) == 8 and set(ranking["rank_oat"]) <= {1, 2, 3, 4}
+    png = completed_run / "results/figures/sobol_indices.png"
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    table = results.read("sensitivity_indices", completed_run / "results/roughgear.sqlite")
+    assert len(table) == 2 * 4 * 5
+    assert np.all(np.isfinite(table["value"]))
+    st = table[(table["index"] == "ST") & (table["output"] == "rms_acceleration") & (table["parameter"] == "torque")]
+    assert float(st["value"].iloc[0]) == float(indices["ST"].sel(output="rms_acceleration", parameter="torque"))
+
+
 def test_result_database_holds_every_table_and_answers_queries(completed_run):
     from roughgear import results
 
@@ -269,5 +319,6 @@ def test_report_builds_offline_with_every_figure(completed_run):
     snakemake(completed_run, "--configfile", "study.yaml", "--report", "results/report.html")
     html = (completed_run / "results/report.html").read_text(errors="replace")
     for figure in ("fig09_contact_stiffness", "fig14_mesh_cycle", "fig15_acceleration", "fig19_spectra_load",
-                   "fig20_mesh_stiffness_factors", "fig21_max_mesh_stiffness_maps", "fig22_vibration_maps"):
+                   "fig20_mesh_stiffness_factors", "fig21_max_mesh_stiffness_maps", "fig22_vibration_maps",
+                   "sobol_indices"):
         assert figure in html, figure

@@ -14,6 +14,7 @@ rule database:
         fig22="results/maps/fig22.nc",
         table2="results/validation/table2.csv",
         specimens="results/validation/contact_specimens.csv",
+        sensitivity="results/maps/sobol.nc",
         code=package_sources("database"),
     output:
         "results/roughgear.sqlite",

@@ -1,9 +1,15 @@
-# Stage 1: 3D Weierstrass-Mandelbrot surfaces (paper Eq. 1), one file per surface and seed.
+# Stage 1: 3D Weierstrass-Mandelbrot surfaces (paper Eq. 1), one file per surface and seed,
+# or a measured topography file on the same grid contract (seed 0 only).
 
 
 rule surface:
     input:
-        code=package_sources("surface", "stages/surfaces"),
+        code=lambda wc: package_sources(
+            "surface",
+            "stages/surfaces",
+            *(["topography"] if wc.surface in MEASURED else []),
+        ),
+        topography=topography_file,
     output:
         "results/surfaces/{surface}/seed{seed}.nc",
     log:

@@ -23,7 +23,7 @@ rule table2:
                     **surface_shape(name),
                     "Ra_measured": CFG["surfaces"][name].get("Ra_measured"),
                 }
-                for name in GRADES
+                for name in SYNTHETIC
             }
         ),
         realisations=CFG["validation"]["table2_realisations"],

@@ -44,6 +44,98 @@ $defs:
         maximum: 1000
         description: "number of random realisations (seeds 0 .. realisations-1), 1 to 1000"
 
+  synthetic_surface:
+    description: "a W-M surface of Eq. 1 given by (D3, G3)"
+    type: object
+    required: [fractal_dimension, fractal_roughness]
+    allOf: [{$ref: "#/$defs/surface_parameters"}]
+    unevaluatedProperties: false
+    properties:
+      fractal_dimension:
+        type: number
+        exclusiveMinimum: 2
+        exclusiveMaximum: 3
+        description: "fractal dimension D3 of the 3D surface, 2 < D3 < 3"
+      fractal_roughness:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1.0e-3
+        description: "fractal roughness G3 in m, 0 < G3 <= 1e-3"
+      Ra_measured:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1.0e-3
+        description: "measured arithmetic mean roughness Ra in m (paper Table 2), 0 < Ra <= 1e-3"
+
+  measured_surface:
+    description: "a measured surface read from a topography file instead of (D3, G3)"
+    type: object
+    required: [topography]
+    additionalProperties: false
+    properties:
+      topography:
+        type: object
+        additionalProperties: false
+        required: [file]
+        properties:
+          file:
+            type: string
+            minLength: 1
+            description: "path of the topography file (relative to the directory snakemake runs in); any format SurfaceTopography reads: x3p, sur, opd, di, datx, plu, plain text with a unit header, ..."
+          format:
+            type: [string, "null"]
+            default: null
+            description: "SurfaceTopography format identifier (x3p, sur, asc, ...); null detects it from the contents"
+          unit:
+            type: [string, "null"]
+            enum: [m, mm, um, "µm", nm, null]
+            default: null
+            description: "length unit of a file that stores none: m, mm, um or nm (null: the file's own)"
+          physical_size:
+            type: [array, "null"]
+            items: {type: number, exclusiveMinimum: 0}
+            minItems: 2
+            maxItems: 2
+            default: null
+            description: "scan size [x, y] in `unit` for a file that stores none (null: the file's own)"
+          undefined_data:
+            type: string
+            enum: [error, interpolate]
+            default: error
+            description: "missing pixels: error (default) or interpolate (harmonic fill)"
+          grid:
+            type: string
+            enum: [crop, resample]
+            default: crop
+            description: "crop: centred grid_points x grid_points pixels at the scan's pixel size; resample: the largest centred square interpolated (cubic spline) onto grid_points x grid_points"
+          detrend:
+            type: string
+            enum: [plane, curvature]
+            default: plane
+            description: "form removed from the patch: plane (default) or curvature (quadric)"
+          fit_wavelengths:
+            type: [array, "null"]
+            items: {type: number, exclusiveMinimum: 0}
+            minItems: 2
+            maxItems: 2
+            default: null
+            description: "[shortest, longest] wavelength in m of the power-spectrum fit of D3 and G3 (null: from a quarter of the patch side down to 8 grid spacings; needs grid_points >= 128)"
+      grid_points:
+        type: integer
+        minimum: 16
+        maximum: 4096
+        description: "nodes per side N of the patch, 16 <= N <= 4096"
+      gamma:
+        type: number
+        exclusiveMinimum: 1
+        maximum: 3
+        description: "gamma used by the traditional comparator and the Eq. 6 scale, 1 < gamma <= 3"
+      Ra_measured:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1.0e-3
+        description: "measured arithmetic mean roughness Ra in m, 0 < Ra <= 1e-3"
+
 properties:
   base_seed:
     type: integer
@@ -67,31 +159,15 @@ properties:
   surfaces:
     type: object
     minProperties: 1
-    description: "named surfaces (the precision grades and any other (D3, G3) point)"
+    description: "named surfaces: the precision grades, any other (D3, G3) point, or a measured topography file"
     propertyNames:
       pattern: "^[A-Za-z][A-Za-z0-9_]*$"
       description: "a name of letters, digits and underscores starting with a letter"
     additionalProperties:
       type: object
-      required: [fractal_dimension, fractal_roughness]
-      allOf: [{$ref: "#/$defs/surface_parameters"}]
-      properties:
-        fractal_dimension:
-          type: number
-          exclusiveMinimum: 2
-          exclusiveMaximum: 3
-          description: "fractal dimension D3 of the 3D surface, 2 < D3 < 3"
-        fractal_roughness:
-          type: number
-          exclusiveMinimum: 0
-          maximum: 1.0e-3
-          description: "fractal roughness G3 in m, 0 < G3 <= 1e-3"
-        Ra_measured:
-          type: number
-          exclusiveMinimum: 0
-          maximum: 1.0e-3
-          description: "measured arithmetic mean roughness Ra in m (paper Table 2), 0 < Ra <= 1e-3"
-      unevaluatedProperties: false
+      if: {required: [topography]}
+      then: {$ref: "#/$defs/measured_surface"}
+      else: {$ref: "#/$defs/synthetic_surface"}
 
   asperities:
     type: object
@@ -121,6 +197,25 @@ properties:
         maximum: 10000
         default: 100
         description: "realisations per surface for the Table 2 Ra check, 2 to 10000"
+      measured_vibration:
+        type: [object, "null"]
+        default: {}
+        description: "measured acceleration CSVs (columns time_s, acceleration_m_s2) by operating point: a name in operating_points mapped to a path (compared with every grade) or to a mapping of grade names (in surfaces) to paths; paths relative to the working directory; {} or null = none"
+        propertyNames:
+          pattern: "^[A-Za-z][A-Za-z0-9_]*$"
+          description: "an operating-point name"
+        additionalProperties:
+          type: [string, object]
+          minLength: 1
+          minProperties: 1
+          description: "a CSV path, or a mapping grade -> CSV path"
+          propertyNames:
+            pattern: "^[A-Za-z][A-Za-z0-9_]*$"
+            description: "a grade name"
+          additionalProperties:
+            type: string
+            minLength: 1
+            description: "a CSV path"
 
   materials:
     type: object
@@ -204,6 +299,45 @@ properties:
         maximum: 10000
         default: 100
         description: "points of the common load grid of the per-surface ensemble summary, 10 to 10000"
+
+  bem:
+    type: object
+    additionalProperties: false
+    description: "FFT-BEM cross-check of the contact stage (optional extra roughgear[bem], library ContactMechanics)"
+    default: {}
+    properties:
+      enabled:
+        enum: [auto, true, false]
+        default: auto
+        description: "run the BEM cross-check: auto (only when ContactMechanics is installed), true (required; a config error without it) or false (off)"
+      surfaces:
+        type: [array, "null"]
+        minItems: 1
+        items: {type: string}
+        default: null
+        description: "surfaces to solve, names in config.surfaces or config.specimens.cases; null = every grade in config.surfaces"
+      seeds:
+        type: array
+        minItems: 1
+        items: {type: integer, minimum: 0}
+        default: [0]
+        description: "realisations to solve, each 0 <= seed < the surface's realisations"
+      levels:
+        type: [integer, "null"]
+        minimum: 2
+        maximum: 20000
+        default: 24
+        description: "contact-stage flat positions solved (spread evenly in log approach), 2 to contact.levels; null = every level"
+      plasticity:
+        type: boolean
+        default: true
+        description: "cap the contact pressure at the material hardness, elastic-perfectly-plastic (true) or purely elastic (false)"
+      tolerance:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1.0e-3
+        default: 1.0e-6
+        description: "relative solver tolerance (penetration error / approach, change of the total force), 0 < tolerance <= 1e-3"
 
   specimens:
     type: object
@@ -381,12 +515,12 @@ properties:
       base:
         type: object
         additionalProperties: false
-        default: {torque: 300.0, speed_rpm: 1000.0, fractal_dimension: 2.5, fractal_roughness: 1.0e-9}
+        default: {}
         properties:
-          torque: {type: number, exclusiveMinimum: 0, description: "base driving torque in N m (must be in maps.torque)"}
-          speed_rpm: {type: number, exclusiveMinimum: 0, description: "base speed in rpm (must be in maps.speed_rpm)"}
-          fractal_dimension: {type: number, exclusiveMinimum: 2, exclusiveMaximum: 3, description: "base D3 (must be in maps.fractal_dimension)"}
-          fractal_roughness: {type: number, exclusiveMinimum: 0, description: "base G3 in m (must be in maps.fractal_roughness)"}
+          torque: {type: number, exclusiveMinimum: 0, default: 300.0, description: "base driving torque in N m (must be in maps.torque)"}
+          speed_rpm: {type: number, exclusiveMinimum: 0, default: 1000.0, description: "base speed in rpm (must be in maps.speed_rpm)"}
+          fractal_dimension: {type: number, exclusiveMinimum: 2, exclusiveMaximum: 3, default: 2.5, description: "base D3 (must be in maps.fractal_dimension)"}
+          fractal_roughness: {type: number, exclusiveMinimum: 0, default: 1.0e-9, description: "base G3 in m (must be in maps.fractal_roughness)"}
       torque:
         type: array
         minItems: 2
@@ -425,3 +559,57 @@ properties:
         properties:
           metric: {type: string, enum: [rms_acceleration, peak_to_peak_acceleration], default: rms_acceleration, description: "vibration metric of the recommendation"}
           margin: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.1, description: "accepted relative excess of the metric over the smoothest surface's"}
+
+  sensitivity:
+    type: object
+    additionalProperties: false
+    description: "global sensitivity (SALib Sobol indices and Morris screening) of the map metrics over torque, speed, D3 and G3 (G3 sampled log-uniformly)"
+    default: {}
+    properties:
+      base_samples: {type: integer, minimum: 2, maximum: 65536, default: 256, description: "base samples N of the Saltelli/Sobol design (6 N model runs), a power of two from 2 to 65536"}
+      morris:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          trajectories: {type: integer, minimum: 2, maximum: 1000, default: 20, description: "Morris trajectories r (5 r model runs), 2 to 1000"}
+          levels: {type: integer, minimum: 2, maximum: 100, default: 4, description: "Morris grid levels p, an even number from 2 to 100"}
+      batch_size: {type: integer, minimum: 1, maximum: 100000, default: 200, description: "model runs per batch job, 1 to 100000"}
+      num_resamples: {type: integer, minimum: 10, maximum: 100000, default: 1000, description: "bootstrap resamples of the confidence intervals, 10 to 100000"}
+      conf_level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.95, description: "confidence level of the bootstrap intervals, 0 < level < 1"}
+      seed: {type: integer, minimum: 1, maximum: 4294967295, default: 20240615, description: "seed of the Sobol scrambling, the Morris trajectories and the bootstraps, 1 to 2^32-1 (SALib ignores a seed of 0)"}
+      realisation_seed: {type: integer, minimum: 0, maximum: 100000, default: 0, description: "surface realisation used by every sample (common random numbers), 0 to 100000"}
+      bounds:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: "sampling ranges [low, high] with low < high; null (default) = the extent of the maps grid of the same parameter"
+        properties:
+          torque:
+            type: [array, "null"]
+            minItems: 2
+            maxItems: 2
+            items: {type: number, exclusiveMinimum: 0}
+            default: null
+            description: "torque range [low, high] in N m, 0 < low < high"
+          speed_rpm:
+            type: [array, "null"]
+            minItems: 2
+            maxItems: 2
+            items: {type: number, exclusiveMinimum: 0}
+            default: null
+            description: "speed range [low, high] in rpm, 0 < low < high"
+          fractal_dimension:
+            type: [array, "null"]
+            minItems: 2
+            maxItems: 2
+            items: {type: number, exclusiveMinimum: 2, exclusiveMaximum: 3, description: "D3 bound, 2 < D3 < 3"}
+            default: null
+            description: "D3 range [low, high], 2 < low < high < 3"
+          fractal_roughness:
+            type: [array, "null"]
+            minItems: 2
+            maxItems: 2
+            items: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3, description: "G3 bound in m, 0 < G3 <= 1e-3"}
+            default: null
+            description: "G3 range [low, high] in m (sampled log-uniformly), 0 < low < high <= 1e-3"

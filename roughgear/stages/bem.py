@@ -1,0 +1,169 @@
+"""BEM cross-check jobs: FFT-BEM contact curves of a surface and their comparison with the models.
+
+One file per surface and seed, ``results/contact/{surface}/seed{seed}_bem.nc``, solved at
+a subset of the contact stage's own flat positions (so both see the same approaches), a
+table of the relative difference of the proposed and the traditional model from the BEM
+per load decade, and the figure. The solver is :mod:`roughgear.contact.bem`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+import pandas as pd
+import xarray as xr
+
+from roughgear.contact.bem import BEM_LIBRARY, bem_contact_curve
+from roughgear.errors import NumericalError
+from roughgear.io import check_finite, provenance_attributes
+from roughgear.stages.contact import MODELS, interpolate_loglog
+
+__all__ = ["bem_level_indices", "bem_job", "bem_comparison_table"]
+
+
+def bem_level_indices(n_levels: int, count: int | None) -> np.ndarray:
+    """Indices of ``count`` contact-stage levels evenly spread over ``n_levels`` (first and last kept).
+
+    The contact stage's approaches are log-spaced, so an even spread in index is an even
+    spread in log(approach). ``count`` None (or >= ``n_levels``) keeps every level.
+    """
+    if count is None or count >= n_levels:
+        return np.arange(n_levels)
+    if count < 2:
+        raise ValueError(f"count = {count!r}: need at least 2 levels")
+    return np.unique(np.round(np.linspace(0, n_levels - 1, count)).astype(np.int64))
+
+
+def bem_job(surface_ds: xr.Dataset, contact_ds: xr.Dataset, *, levels: int | None, plasticity: bool,
+            tolerance: float, stiffness_step: float = 0.01) -> xr.Dataset:
+    """BEM load, real area and stiffness of one surface at the contact stage's approaches.
+
+    Parameters
+    ----------
+    surface_ds : xarray.Dataset
+        Stage-1 surface (``height(y, x)`` in m, coordinates ``x``, ``y`` in m).
+    contact_ds : xarray.Dataset
+        Stage-3 contact curves of the same surface and seed: the flat heights, the material
+        (attributes ``effective_modulus``, ``hardness``) and the nominal-area scaling
+        (``nominal_area``, ``patch_area``) are taken from it, so the BEM sees exactly the
+        contact stage's problem.
+    levels : int or None
+        How many of the contact stage's levels to solve (:func:`bem_level_indices`); None = all.
+    plasticity : bool
+        Cap the pressure at the hardness (elastic-perfectly-plastic) or solve elastically.
+    tolerance : float
+        Relative solver tolerance (:func:`roughgear.contact.bem.bem_contact_curve`).
+    stiffness_step : float
+        Half-width of the centred stiffness difference as a fraction of the approach.
+
+    Returns
+    -------
+    xarray.Dataset
+        Dimension ``level`` (the contact stage's level indices); variables ``load`` (N),
+        ``stiffness`` (N m-1), ``real_area`` and ``plastic_area`` (m2), all scaled to the
+        nominal area like the contact stage (parallel springs), ``approach`` and
+        ``flat_height`` (m), ``stiffness_step`` (m) and ``iterations``.
+    """
+    where = f"BEM {contact_ds.attrs.get('surface', '')} seed {contact_ds.attrs.get('seed', '')}"
+    height = surface_ds["height"].values
+    x = surface_ds["x"].values
+    y = surface_ds["y"].values
+    spacing = float(x[1] - x[0])
+    if not math.isclose(spacing, float(y[1] - y[0]), rel_tol=1e-9):
+        raise NumericalError(f"{where}: the BEM needs a square grid (dx = dy)")
+    index = bem_level_indices(contact_ds.sizes["level"], levels)
+    flats = contact_ds["flat_height"].values[index]
+    approach = contact_ds["approach"].values[index]
+    modulus = float(contact_ds.attrs["effective_modulus"])
+    hardness = float(contact_ds.attrs["hardness"]) if plasticity else None
+    curve = bem_contact_curve(height, spacing, modulus, flats, approach, hardness=hardness,
+                              tolerance=tolerance, stiffness_step=stiffness_step)
+    patch_area = height.size * spacing**2
+    if not math.isclose(patch_area, float(contact_ds.attrs["patch_area"]), rel_tol=1e-9):
+        raise NumericalError(f"{where}: surface patch {patch_area:.6g} m2 differs from the contact "
+                             f"stage's {float(contact_ds.attrs['patch_area']):.6g} m2")
+    scale = float(contact_ds.attrs["nominal_area"]) / patch_area
+    # a deeper flat never carries less load; the slack allows the solver's relative tolerance
+    if curve.load[-1] <= 0 or np.any(np.diff(curve.load) < -10.0 * tolerance * curve.load[1:]):
+        raise NumericalError(f"{where}: BEM load is not positive and non-decreasing with approach")
+    data = {
+        "load": ("level", curve.load * scale, {"units": "N", "long_name": "normal load on the nominal area (BEM)"}),
+        "stiffness": ("level", curve.stiffness * scale, {"units": "N m-1", "long_name": "normal contact stiffness dP/d(approach), centred difference of the BEM load"}),
+        "real_area": ("level", curve.real_area * scale, {"units": "m2", "long_name": "real contact area (nodes carrying pressure, BEM)"}),
+        "plastic_area": ("level", curve.plastic_area * scale, {"units": "m2", "long_name": "contact area at the hardness cap (BEM)"}),
+        "approach": ("level", approach, {"units": "m", "long_name": "approach of the flat from first contact, A_1 - d"}),
+        "flat_height": ("level", flats, {"units": "m", "long_name": "height d of the flat above the mean plane"}),
+        "stiffness_step": ("level", curve.stiffness_step, {"units": "m", "long_name": "half-width of the centred stiffness difference"}),
+        "iterations": ("level", curve.iterations, {"units": "1", "long_name": "constrained conjugate-gradient iterations of the solve at d"}),
+    }
+    ds = xr.Dataset(data, coords={"level": ("level", index, {"units": "1", "long_name": "index of the flat position in the contact stage's sweep"})})
+    params = {"levels": levels, "plasticity": plasticity, "tolerance": tolerance, "stiffness_step": stiffness_step}
+    ds.attrs.update(provenance_attributes(
+        f"FFT-BEM contact curve of {contact_ds.attrs.get('surface', '')} seed {contact_ds.attrs.get('seed', '')}", params))
+    ds.attrs.update(
+        surface=contact_ds.attrs.get("surface", ""), seed=int(contact_ds.attrs.get("seed", 0)),
+        solver=f"{BEM_LIBRARY} FreeFFTElasticHalfSpace (non-periodic), constrained conjugate gradients",
+        plasticity=int(bool(plasticity)), effective_modulus=modulus,
+        hardness=float(contact_ds.attrs["hardness"]), nominal_area=float(contact_ds.attrs["nominal_area"]),
+        patch_area=patch_area, tolerance=tolerance, stiffness_step_fraction=stiffness_step,
+        units_of_attributes="effective_modulus, hardness: Pa; nominal_area, patch_area: m2",
+    )
+    check_finite(ds, where)
+    return ds
+
+
+def bem_comparison_table(pairs: Sequence[tuple[xr.Dataset, xr.Dataset]]) -> pd.DataFrame:
+    """Relative difference of each model's K(P) from the BEM's, per load decade.
+
+    Parameters
+    ----------
+    pairs : sequence of (bem, contact) datasets
+        :func:`bem_job` output and the contact-stage file it was solved for.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per surface, seed, model and load decade [10^k, 10^(k+1)) N that holds BEM
+        points: ``surface, seed, model, load_low_N, load_high_N, n_points,
+        n_zero_bem_stiffness`` (BEM levels of the decade left out because K_BEM = 0),
+        ``mean_relative_difference`` (mean of (K_model - K_BEM)/K_BEM, signed),
+        ``mean_abs_relative_difference``, ``max_abs_relative_difference``.
+
+    Notes
+    -----
+    Both are compared at the same load, not at the same approach: each model's K(P) is
+    interpolated in log-log at the BEM loads (the mesh stage uses K as a function of the
+    force). BEM points outside a model's load range, or where the model is undefined,
+    are left out of that model's rows, and so are BEM levels with K_BEM = 0: with
+    plasticity, a level where every contact node sits at the hardness cap and no node
+    enters contact between d + h and d - h has exactly zero incremental stiffness.
+    """
+    rows = []
+    for bem, contact in pairs:
+        load = bem["load"].values
+        k_bem = bem["stiffness"].values
+        ok = (load > 0) & (k_bem > 0)
+        decade = np.floor(np.log10(np.where(ok, load, 1.0))).astype(np.int64)
+        for model in MODELS:
+            k_model = interpolate_loglog(contact["load"].sel(model=model).values,
+                                         contact["stiffness"].sel(model=model).values, load)
+            difference = np.full(load.shape, np.nan)
+            difference[ok] = (k_model[ok] - k_bem[ok]) / k_bem[ok]
+            valid = np.isfinite(difference)
+            # levels with load but zero BEM stiffness (fully plastic contact), per decade
+            flat = (load > 0) & (k_bem <= 0)
+            flat_decade = np.floor(np.log10(np.where(flat, load, 1.0))).astype(np.int64)
+            for k in np.unique(decade[valid]):
+                chosen = difference[valid & (decade == k)]
+                rows.append(dict(surface=bem.attrs["surface"], seed=int(bem.attrs["seed"]), model=model,
+                                 load_low_N=10.0**k, load_high_N=10.0 ** (k + 1), n_points=int(chosen.size),
+                                 n_zero_bem_stiffness=int(np.count_nonzero(flat & (flat_decade == k))),
+                                 mean_relative_difference=float(chosen.mean()),
+                                 mean_abs_relative_difference=float(np.abs(chosen).mean()),
+                                 max_abs_relative_difference=float(np.abs(chosen).max())))
+    columns = ["surface", "seed", "model", "load_low_N", "load_high_N", "n_points", "n_zero_bem_stiffness",
+               "mean_relative_difference",
+               "mean_abs_relative_difference", "max_abs_relative_difference"]
+    return pd.DataFrame(rows, columns=columns)

@@ -1,0 +1,255 @@
+"""Measured vibration: reading accelerometer records and measuring them like the simulation.
+
+A measured record is a CSV file of the driving gear's vertical acceleration at one operating
+point (format below, also in ``config/README.md``). :func:`read_measured_vibration` checks it
+and raises :class:`~roughgear.errors.DataError` naming the file, the data row and the column
+of the first problem; :func:`vibration_metrics` computes its RMS, peak-to-peak and mesh
+harmonic amplitudes with the very functions of :mod:`roughgear.dynamics.signals` the
+dynamics stage applies to the simulated record, over the same whole-period window.
+
+CSV format::
+
+    # optional comment lines start with '#'
+    time_s,acceleration_m_s2
+    0.0,1.234
+    2.0e-5,1.301
+    ...
+
+``time_s`` in s, strictly increasing and uniformly sampled (every step within
+:data:`SAMPLING_TOLERANCE` of the mean step); ``acceleration_m_s2`` in m s-2; both finite;
+at least :data:`MIN_MESH_PERIODS` whole mesh periods at the operating point, sampled fast
+enough that the highest reported harmonic lies below the Nyquist frequency.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+from numpy.typing import ArrayLike, NDArray
+
+from roughgear.errors import DataError
+from roughgear.gear.geometry import mesh_frequency as _mesh_frequency
+
+__all__ = [
+    "VIBRATION_COLUMNS",
+    "SAMPLING_TOLERANCE",
+    "MIN_MESH_PERIODS",
+    "MeasuredRecord",
+    "read_measured_vibration",
+    "vibration_metrics",
+    "metric_names",
+    "measured_vibration_files",
+    "check_measured_vibration",
+]
+
+#: Required CSV columns: time in s, acceleration in m s-2.
+VIBRATION_COLUMNS = ("time_s", "acceleration_m_s2")
+
+#: Largest allowed deviation of one time step from the mean step, as a fraction of the mean
+#: step. The harmonic amplitudes assume uniform samples: a timing error of 1 % of a step
+#: shifts the phase of harmonic k by at most 2 pi k f_m 0.01 dt < 0.01 pi rad below Nyquist,
+#: which changes an amplitude by < 0.05 %; it also lets time stamps written with about six
+#: significant digits through.
+SAMPLING_TOLERANCE = 0.01
+
+#: Fewest whole mesh periods a record must span ("a few": with 3 periods the harmonic
+#: estimate at k f_m still falls on a DFT bin, and one period's transient does not dominate).
+MIN_MESH_PERIODS = 3
+
+
+@dataclass(frozen=True)
+class MeasuredRecord:
+    """A checked measured acceleration record.
+
+    Attributes
+    ----------
+    time : numpy.ndarray
+        Sample times [s], strictly increasing, uniform.
+    acceleration : numpy.ndarray
+        Acceleration [m s-2].
+    rate : float
+        Sampling rate (n - 1) / (t_last - t_first) [Hz].
+    path : str
+        The file it was read from.
+    """
+
+    time: NDArray[np.float64]
+    acceleration: NDArray[np.float64]
+    rate: float
+    path: str
+
+
+def read_measured_vibration(path: str | Path, mesh_frequency: float | None = None,
+                            n_harmonics: int | None = None,
+                            min_periods: int = MIN_MESH_PERIODS) -> MeasuredRecord:
+    """Read and check a CSV of measured acceleration (format in the module docstring).
+
+    Parameters
+    ----------
+    path : path-like
+        The CSV file.
+    mesh_frequency : float, optional
+        f_m of the operating point [Hz]; if given, the record must span ``min_periods``
+        mesh periods.
+    n_harmonics : int, optional
+        Highest mesh harmonic reported; if given (with ``mesh_frequency``),
+        n_harmonics f_m must lie below the Nyquist frequency rate / 2.
+    min_periods : int
+        Fewest whole mesh periods required. Default :data:`MIN_MESH_PERIODS`.
+
+    Returns
+    -------
+    MeasuredRecord
+
+    Raises
+    ------
+    DataError
+        One line naming the file, the data row (1-based, header and comments not counted)
+        and column of the first problem and what is allowed: missing file, unreadable CSV,
+        missing or unit-less column, fewer than two rows, a non-numeric or non-finite value,
+        non-increasing time, uneven sampling, a record too short or sampled too slowly.
+    """
+    name = str(path)
+    try:
+        frame = pd.read_csv(path, comment="#", skipinitialspace=True, dtype=str, keep_default_na=False)
+    except FileNotFoundError as exc:
+        raise DataError(f"{name}: file does not exist") from exc
+    except OSError as exc:  # a directory, no permission, ...
+        raise DataError(f"{name}: cannot be read ({type(exc).__name__}: {exc.strerror or exc})") from exc
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
+        raise DataError(f"{name}: not a readable CSV file ({exc})".replace("\n", " ")) from exc
+    frame.columns = [str(column).strip() for column in frame.columns]
+    missing = [column for column in VIBRATION_COLUMNS if column not in frame.columns]
+    if missing:
+        raise DataError(f"{name}: missing column(s) {missing}; found {list(frame.columns)}; required: "
+                        f"{list(VIBRATION_COLUMNS)} (time in s, acceleration in m s-2; the unit is part of the name)")
+    if len(frame) < 2:
+        raise DataError(f"{name}: {len(frame)} data row(s); at least 2 (time_s, acceleration_m_s2) samples are required")
+    values = {}
+    for column in VIBRATION_COLUMNS:
+        numbers = pd.to_numeric(frame[column], errors="coerce").to_numpy(dtype=np.float64)
+        bad = ~np.isfinite(numbers)
+        if np.any(bad):
+            row = int(np.flatnonzero(bad)[0])
+            raise DataError(f"{name}: data row {row + 1}, column {column} = {frame[column].iloc[row]!r}: "
+                            "must be a finite number")
+        values[column] = numbers
+    time, acceleration = values["time_s"], values["acceleration_m_s2"]
+    step = np.diff(time)
+    if np.any(step <= 0):
+        row = int(np.flatnonzero(step <= 0)[0]) + 1
+        raise DataError(f"{name}: data row {row + 1}, column time_s = {time[row]!r} does not exceed the previous "
+                        f"{time[row - 1]!r}; time must be strictly increasing")
+    mean_step = (time[-1] - time[0]) / (time.size - 1)
+    deviation = np.abs(step - mean_step) / mean_step
+    if np.any(deviation > SAMPLING_TOLERANCE):
+        row = int(np.argmax(deviation > SAMPLING_TOLERANCE)) + 1
+        raise DataError(f"{name}: data row {row + 1}, column time_s: step {step[row - 1]:.6g} s deviates "
+                        f"{100 * deviation[row - 1]:.3g} % from the mean step {mean_step:.6g} s; uniform sampling "
+                        f"is required (every step within {100 * SAMPLING_TOLERANCE:g} % of the mean)")
+    rate = 1.0 / mean_step
+    if mesh_frequency is not None:
+        f_m = float(mesh_frequency)
+        periods = time.size * f_m / rate
+        if periods < min_periods - 1e-9:
+            raise DataError(f"{name}: {time.size} samples at {rate:.6g} Hz span {periods:.3g} mesh periods at "
+                            f"f_m = {f_m:.6g} Hz; at least {min_periods} whole mesh periods "
+                            f"({math.ceil(min_periods * rate / f_m)} samples) are required")
+        if n_harmonics is not None and n_harmonics * f_m >= 0.5 * rate:
+            raise DataError(f"{name}: sampling rate {rate:.6g} Hz puts harmonic {n_harmonics} of f_m = {f_m:.6g} Hz "
+                            f"at or above the Nyquist frequency {0.5 * rate:.6g} Hz; a rate above "
+                            f"{2 * n_harmonics * f_m:.6g} Hz is required")
+    return MeasuredRecord(time=time, acceleration=acceleration, rate=float(rate), path=name)
+
+
+def metric_names(n_harmonics: int) -> list[str]:
+    """Names of the compared metrics: ``rms``, ``peak_to_peak``, ``harmonic_1`` .. ``harmonic_n``."""
+    return ["rms", "peak_to_peak"] + [f"harmonic_{k}" for k in range(1, n_harmonics + 1)]
+
+
+def vibration_metrics(acceleration: ArrayLike, rate: float, mesh_frequency: float,
+                      n_harmonics: int) -> dict[str, float]:
+    """RMS, peak-to-peak and mesh-harmonic amplitudes of a record, as the dynamics stage does.
+
+    Parameters
+    ----------
+    acceleration : array_like, shape (n,)
+        Uniformly sampled acceleration [m s-2].
+    rate : float
+        Sampling rate [Hz].
+    mesh_frequency : float
+        f_m [Hz].
+    n_harmonics : int
+        Harmonics k = 1 .. n_harmonics (the simulation's ``dynamics.harmonics``).
+
+    Returns
+    -------
+    dict
+        ``rms`` and ``peak_to_peak`` of the first
+        :func:`~roughgear.dynamics.signals.whole_period_samples` samples, ``harmonic_k`` the
+        :func:`~roughgear.dynamics.signals.harmonic_amplitudes` (same window), all m s-2;
+        ``periods``, the number of mesh periods in the window.
+
+    Raises
+    ------
+    ConfigError
+        From :mod:`roughgear.dynamics.signals` (non-finite samples, a record shorter than a
+        mesh period, a harmonic at or above Nyquist); :func:`read_measured_vibration`
+        rejects such files first.
+
+    Notes
+    -----
+    The simulated record is an integer number of mesh periods (``dynamics.record_periods``)
+    and its RMS and peak-to-peak cover all of it, which is the whole-period window of the
+    record itself; a measured record is cut to its whole-period window first. The mean is
+    not removed, as in the simulation (sheet Section 4.6): a sensor offset counts in the RMS.
+    """
+    # imported here: roughgear.dynamics loads numba, which would slow every workflow parse
+    from roughgear.dynamics.signals import harmonic_amplitudes, peak_to_peak, rms, whole_period_samples
+
+    x = np.asarray(acceleration, dtype=np.float64)
+    window = whole_period_samples(x.size, rate, mesh_frequency)
+    harmonics = harmonic_amplitudes(x, rate, mesh_frequency, n_harmonics)
+    metrics = {"rms": rms(x[:window]), "peak_to_peak": peak_to_peak(x[:window])}
+    metrics.update({f"harmonic_{k}": float(value) for k, value in enumerate(harmonics, start=1)})
+    metrics["periods"] = window * float(mesh_frequency) / float(rate)
+    return metrics
+
+
+def measured_vibration_files(config: Mapping[str, Any]) -> dict[str, dict[str, str]]:
+    """Measured files of a validated config, as operating point -> grade -> CSV path.
+
+    A point given one path (``validation.measured_vibration.<point>: file.csv``) is
+    compared with every grade (every name in ``surfaces``); a mapping names the grades it
+    covers. Points without a file are absent.
+    """
+    grades = list(config["surfaces"])
+    files: dict[str, dict[str, str]] = {}
+    for point, entry in (config.get("validation", {}).get("measured_vibration") or {}).items():
+        files[point] = {grade: str(entry) for grade in grades} if isinstance(entry, str) else \
+            {grade: str(path) for grade, path in entry.items()}
+    return files
+
+
+def check_measured_vibration(config: Mapping[str, Any]) -> None:
+    """Read every measured vibration file of a validated config once, before any job.
+
+    Each file is checked at the mesh frequency of its operating point, z_p n / 60, and for
+    the config's ``dynamics.harmonics``.
+
+    Raises
+    ------
+    DataError
+        From :func:`read_measured_vibration`, for the first bad file.
+    """
+    teeth = int(config["gear"]["teeth_driving"])
+    for point, grade_files in measured_vibration_files(config).items():
+        f_m = float(_mesh_frequency(teeth, float(config["operating_points"][point]["speed_rpm"])))
+        for path in sorted(set(grade_files.values())):
+            read_measured_vibration(path, f_m, int(config["dynamics"]["harmonics"]))

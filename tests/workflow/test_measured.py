@@ -1,0 +1,98 @@
+"""A measured topography file in the config runs through every stage of the workflow."""
+
+from __future__ import annotations
+
+import shutil
+
+import numpy as np
+import pytest
+import xarray as xr
+import yaml
+
+from roughgear.stages.surfaces import surface_height
+from roughgear.surface import SurfaceSpec
+from roughgear.topography import file_checksum
+
+from .conftest import TEST_CONFIG, copy_project, planned_outputs, snakemake
+
+pytestmark = pytest.mark.workflow
+
+SPACING = 1.25e-6
+
+
+def write_scan(path, n=160, seed=4):
+    """A measured-like scan: a W-M patch (D3 = 2.5) with a tilt and an offset, as x3p."""
+    from SurfaceTopography import Topography
+
+    z = surface_height(SurfaceSpec(2.5, 1e-9, (n - 1) * SPACING, n), 5, seed)
+    yy, xx = np.mgrid[0:n, 0:n] * SPACING
+    z = z + 2e-3 * xx - 1e-3 * yy + 4e-7
+    path.parent.mkdir(parents=True, exist_ok=True)
+    Topography(z.T, (n * SPACING, n * SPACING), unit="m", periodic=False).to_x3p(str(path))
+
+
+def measured_config(workdir, file="data/scan.x3p"):
+    config = yaml.safe_load(TEST_CONFIG.read_text())
+    config["surfaces"]["scan"] = {"topography": {"file": file}, "grid_points": 128}
+    (workdir / "measured.yaml").write_text(yaml.safe_dump(config))
+    return "measured.yaml"
+
+
+def test_measured_surface_runs_through_every_stage(completed_run, tmp_path):
+    workdir = tmp_path / "run"
+    shutil.copytree(completed_run, workdir, symlinks=True)
+    write_scan(workdir / "data" / "scan.x3p")
+    configfile = measured_config(workdir)
+
+    dry = snakemake(workdir, "-n", "--cores", "2", "--configfile", configfile)
+    planned = planned_outputs(dry.stdout)
+    # the new surface's chain and the gathers that read every grade; no other grade reruns
+    assert "results/surfaces/scan/seed0.nc" in planned
+    assert not any(p.startswith(("results/surfaces/grade", "results/contact/grade", "results/mesh/grade",
+                                 "results/dynamics/grade", "results/maps/parts")) for p in planned), planned
+    assert "results/validation/table2.csv" not in planned  # Table 2 is the W-M grades' check
+
+    snakemake(workdir, "--cores", "2", "--configfile", configfile)
+    surface = xr.open_dataset(workdir / "results/surfaces/scan/seed0.nc")
+    assert surface.attrs["source"] == f"scan.x3p sha256:{file_checksum(workdir / 'data/scan.x3p')}"
+    assert surface["height"].shape == (128, 128)  # the scan's grid_points, cropped from 160
+    assert surface.attrs["sample_length"] == pytest.approx(127 * SPACING)
+    # the fit's accuracy is tested in tests/test_topography.py (256 x 256, four realisations);
+    # one realisation at 128 x 128 scatters by up to 0.16 in D3
+    assert 2.0 < surface.attrs["fractal_dimension"] < 3.0
+    assert not list((workdir / "results/surfaces/scan").glob("seed1*"))  # one realisation
+    contact = xr.open_dataset(workdir / "results/contact/scan/seed0.nc")
+    assert contact.attrs["fractal_dimension"] == surface.attrs["fractal_dimension"]
+    assert np.all(np.diff(contact["load"].sel(model="proposed").values) >= 0)
+    runs = sorted((workdir / "results/dynamics/scan/seed0").glob("*.nc"))
+    assert runs, "no dynamics of the measured surface"
+    summary = xr.open_dataset(workdir / "results/dynamics/summary.nc")
+    assert "scan" in [str(s) for s in summary["surface"].values]
+    from roughgear.results import read
+
+    surfaces = read("surfaces", workdir / "results/roughgear.sqlite")
+    assert "scan" in set(surfaces["surface"])
+
+    # editing the file reruns its chain (its checksum is a parameter and it is an input)
+    write_scan(workdir / "data" / "scan.x3p", seed=5)
+    planned = planned_outputs(snakemake(workdir, "-n", "--cores", "2", "--configfile", configfile).stdout)
+    assert "results/surfaces/scan/seed0.nc" in planned
+    assert not any(p.startswith("results/surfaces/grade") for p in planned)
+
+
+@pytest.mark.parametrize("content, expected", [
+    (b"PK\x03\x04 not a zip at all", "cannot be read as a topography"),
+    (None, "no such file"),
+])
+def test_bad_topography_file_stops_before_any_job(tmp_path, content, expected):
+    (tmp_path / "project").mkdir()
+    workdir = copy_project(tmp_path / "project")
+    if content is not None:
+        (workdir / "data").mkdir()
+        (workdir / "data" / "scan.x3p").write_bytes(content)
+    configfile = measured_config(workdir)
+    result = snakemake(workdir, "--cores", "1", "--configfile", configfile, check=False)
+    assert result.returncode != 0
+    lines = [line for line in result.stderr.splitlines() if "roughgear data error" in line]
+    assert len(lines) == 1 and "data/scan.x3p" in lines[0] and expected in lines[0], result.stderr
+    assert not (workdir / "results").exists()

@@ -1,0 +1,155 @@
+# Global sensitivity (Sobol indices, Morris screening) of the map metrics over torque, speed,
+# D3 and G3: one job writes both SALib designs, batch jobs run the maps model on slices of
+# rows, and a gather job computes the indices and compares the ranking with the maps'
+# one-at-a-time ranking.
+from roughgear.stages.sensitivity import batch_count
+
+SENSITIVITY_BATCHES = batch_count(CFG["sensitivity"])
+
+SENSITIVITY_CODE = package_sources("sensitivity", "stages/sensitivity")
+
+# keys that shape the designs (the bootstrap keys only affect the gather)
+SENSITIVITY_DESIGN = canonical(
+    {
+        key: CFG["sensitivity"][key]
+        for key in ("base_samples", "morris", "seed", "bounds")
+    }
+)
+
+
+wildcard_constraints:
+    batch=r"\d+",
+
+
+# config slice of the model runs: the map surfaces and every stage option they use
+SENSITIVITY_MODEL = canonical(
+    {
+        "surface_params": map_surface_parameters(CFG),
+        "base_seed": CFG["base_seed"],
+        "eq5_factor": CFG["asperities"]["eq5_factor"],
+        "material": material_parameters(CFG, CFG["contact"]["material"]),
+        "contact": {
+            key: value
+            for key, value in CFG["contact"].items()
+            if key != "summary_loads"  # only the ensemble summary uses it
+        },
+        "gear": CFG["gear"],
+        "mesh_params": CFG["mesh"],
+        "dynamics": {
+            key: value
+            for key, value in CFG["dynamics"].items()
+            if key != "figure_operating_point"
+        },
+    }
+)
+
+
+rule sensitivity_samples:
+    input:
+        code=SENSITIVITY_CODE,
+    output:
+        "results/maps/sensitivity/samples.nc",
+    log:
+        "logs/maps/sensitivity/samples.log",
+    benchmark:
+        "benchmarks/jobs/maps/sensitivity/samples.tsv"
+    conda:
+        "../envs/roughgear.yaml"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    params:
+        settings=SENSITIVITY_DESIGN,
+    script:
+        "../scripts/sensitivity_samples.py"
+
+
+rule sensitivity_batch:
+    input:
+        samples="results/maps/sensitivity/samples.nc",
+        code=SENSITIVITY_CODE + MAPS_CODE,
+    output:
+        "results/maps/sensitivity/batch{batch}.nc",
+    log:
+        "logs/maps/sensitivity/batch{batch}.log",
+    benchmark:
+        "benchmarks/jobs/maps/sensitivity/batch{batch}.tsv"
+    conda:
+        "../envs/roughgear.yaml"
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=60,
+    params:
+        batch_size=CFG["sensitivity"]["batch_size"],
+        seed=CFG["sensitivity"]["realisation_seed"],
+        model=SENSITIVITY_MODEL,
+    script:
+        "../scripts/sensitivity_batch.py"
+
+
+rule sobol:
+    input:
+        samples="results/maps/sensitivity/samples.nc",
+        batches=expand(
+            "results/maps/sensitivity/batch{batch}.nc",
+            batch=range(SENSITIVITY_BATCHES),
+        ),
+        one_at_a_time="results/validation/sensitivity.csv",
+        code=SENSITIVITY_CODE,
+    output:
+        sobol="results/maps/sobol.nc",
+        ranking=report(
+            "results/validation/sensitivity_ranking.csv",
+            caption="../report/sensitivity_ranking.rst",
+            category="Global sensitivity (beyond the paper)",
+        ),
+    log:
+        "logs/maps/sobol.log",
+    benchmark:
+        "benchmarks/jobs/maps/sobol.tsv"
+    conda:
+        "../envs/roughgear.yaml"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    params:
+        settings=canonical(CFG["sensitivity"]),
+    script:
+        "../scripts/sobol.py"
+
+
+rule sobol_figure:
+    input:
+        sobol="results/maps/sobol.nc",
+        ranking="results/validation/sensitivity_ranking.csv",
+        code=package_sources("plotting"),
+    output:
+        report(
+            "results/figures/sobol_indices.png",
+            caption="../report/sobol_indices.rst",
+            category="Global sensitivity (beyond the paper)",
+        ),
+    log:
+        "logs/figures/sobol_figure.log",
+    benchmark:
+        "benchmarks/jobs/figures/sobol_figure.tsv"
+    conda:
+        "../envs/roughgear.yaml"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/sobol_figure.py"
+
+
+EXTRA_TARGETS.extend(
+    [
+        "results/maps/sobol.nc",
+        "results/validation/sensitivity_ranking.csv",
+        "results/figures/sobol_indices.png",
+    ]
+)
