@@ -298,6 +298,11 @@ def _check_cross_keys(config: Mapping[str, Any]) -> None:
             f"config.mesh.max_force = {config['mesh']['max_force']!r}: must exceed the largest static "
             f"mesh force {max_static:.6g} N (largest torque / driving base radius), and min_force must be below it"
         )
+    asperities = config["asperities"]
+    if not np.any(np.isclose(asperities["figure_level_fraction"], asperities["catalogue_levels"], rtol=1e-9, atol=0)):
+        raise ConfigError(
+            f"config.asperities.figure_level_fraction = {asperities['figure_level_fraction']!r}: must be one of "
+            f"config.asperities.catalogue_levels = {asperities['catalogue_levels']!r}")
     dynamics = config["dynamics"]
     if dynamics["figure_operating_point"] not in config["operating_points"]:
         raise ConfigError(

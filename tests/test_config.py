@@ -137,3 +137,13 @@ def test_unknown_key_beside_valid_ones_is_named_and_the_allowed_keys_listed():
     with pytest.raises(ConfigError, match=r"^config\.surfaces\.m\.fractal_dimension: unknown key 'fractal_dimension'; "
                                           r"allowed keys here: Ra_measured, gamma, grid_points, topography$"):
         validate_config(measured)
+
+
+def test_figure_level_must_be_a_catalogue_level():
+    config = copy.deepcopy(GOOD)
+    config["asperities"] = {"catalogue_levels": [0.9, 0.5], "figure_level_fraction": 0.6}
+    with pytest.raises(ConfigError, match=r"^config\.asperities\.figure_level_fraction = 0\.6: must be one of "
+                                          r"config\.asperities\.catalogue_levels = \[0\.9, 0\.5\]$"):
+        validate_config(config)
+    config["asperities"]["figure_level_fraction"] = 0.5
+    assert validate_config(config)["dynamics"]["figure_mesh_periods"] == 5

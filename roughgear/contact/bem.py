@@ -195,10 +195,14 @@ def bem_contact_curve(heights: np.ndarray, spacing: float, effective_modulus: fl
     displacement = None
     for flat, level, role in points:
         scale = approach[level]
-        result = system.minimize_proxy(
-            offset=-flat, initial_displacements=displacement, pentol=tolerance * scale,
-            forcetol=tolerance * effective_modulus * spacing * scale, thermotol=tolerance,
-            maxiter=max_iterations)
+        options = dict(offset=-flat, pentol=tolerance * scale, thermotol=tolerance, maxiter=max_iterations,
+                       forcetol=tolerance * effective_modulus * spacing * scale)
+        result = system.minimize_proxy(initial_displacements=displacement, **options)
+        if not result.success and displacement is not None:
+            # the warm start can stall the constrained CG (seen at the flat reaching the mean
+            # plane on a 64 x 64 patch: no convergence in 20 000 iterations, 20-27 from cold);
+            # the plastic state lives in the topography, so a cold start keeps the history
+            result = system.minimize_proxy(initial_displacements=None, **options)
         if not result.success:
             raise NumericalError(
                 f"BEM contact did not converge at flat height {flat:.6g} m within {max_iterations} "

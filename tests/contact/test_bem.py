@@ -161,3 +161,19 @@ def test_enabled_true_without_the_library_is_a_config_error(monkeypatch):
     with pytest.raises(ConfigError, match="config.bem.enabled = true"):
         validate_config({**raw, "bem": {"enabled": True}})
     assert validate_config({**raw, "bem": {"enabled": "auto"}})["bem"]["enabled"] == "auto"
+
+
+def test_a_stalled_warm_start_is_retried_from_cold():
+    """The flat at the mean plane of a 64 x 64 grade-6 patch stalls the warm-started solve
+    (benchmarks/bench_bem.py found it); the curve must still come out, monotone."""
+    pytest.importorskip("ContactMechanics")
+    from roughgear.contact.bem import bem_contact_curve
+    from roughgear.stages.surfaces import surface_height
+    from roughgear.surface import SurfaceSpec
+
+    spec = SurfaceSpec(2.5068, 8.2493e-10, 6.4e-4, 64)
+    z = surface_height(spec, 20240615, 0)
+    fractions = np.array([0.1, 0.25, 0.5, 0.9, 1.0])
+    curve = bem_contact_curve(z, spec.spacing, 115.4e9, z.max() * (1 - fractions), z.max() * fractions,
+                              max_iterations=2000)
+    assert np.all(np.diff(curve.load) > 0) and np.all(curve.stiffness > 0)

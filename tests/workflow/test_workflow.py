@@ -322,3 +322,16 @@ def test_report_builds_offline_with_every_figure(completed_run):
                    "fig20_mesh_stiffness_factors", "fig21_max_mesh_stiffness_maps", "fig22_vibration_maps",
                    "sobol_indices"):
         assert figure in html, figure
+
+
+def test_figure_settings_rerun_only_their_figures(completed_run, tmp_path):
+    def change(workdir, study):
+        study.setdefault("dynamics", {})["figure_mesh_periods"] = 3
+        study.setdefault("asperities", {})["figure_level_fraction"] = 0.25
+        study.setdefault("contact", {})["summary_loads"] = 150  # the ensemble summaries only
+
+    planned = _rerun_plan(completed_run, tmp_path, change)
+    assert {"results/figures/fig15_acceleration.png", "results/figures/fig10_asperity_scales.png"} <= planned
+    assert not any(path.startswith(("results/surfaces", "results/asperities", "results/mesh", "results/dynamics/",
+                                    "results/maps")) for path in planned), sorted(planned)
+    assert not any(path.startswith("results/contact/") and not path.endswith("summary.nc") for path in planned)

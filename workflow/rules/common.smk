@@ -179,16 +179,25 @@ def mesh_parameters(surface):
 OPERATING_POINTS = list(CFG["operating_points"])
 
 
+# keys of `dynamics` that only choose what the figures show (they rerun no simulation)
+DYNAMICS_FIGURE_KEYS = ("figure_operating_point", "figure_mesh_periods")
+
+
+def dynamics_options():
+    """The `dynamics` options that change a simulation (not the figure settings)."""
+    return {
+        key: value
+        for key, value in CFG["dynamics"].items()
+        if key not in DYNAMICS_FIGURE_KEYS
+    }
+
+
 def dynamics_parameters():
     """Config slice of the dynamics stage (gear, dynamics options, operating points)."""
     return canonical(
         {
             "gear": CFG["gear"],
-            "dynamics": {
-                key: value
-                for key, value in CFG["dynamics"].items()
-                if key != "figure_operating_point"
-            },
+            "dynamics": dynamics_options(),
             "operating_points": CFG["operating_points"],
         }
     )
@@ -220,11 +229,7 @@ def map_parameters():
             },
             "gear": CFG["gear"],
             "mesh_params": CFG["mesh"],
-            "dynamics": {
-                key: value
-                for key, value in CFG["dynamics"].items()
-                if key != "figure_operating_point"
-            },
+            "dynamics": dynamics_options(),
         }
     )
 

@@ -37,7 +37,7 @@ rule contact_figures:
         specimens=SPECIMENS,
         measured=canonical(measured_stiffness_files()),
         pressure_range=CFG["specimens"]["pressure_range"],
-        level_fraction=0.5,
+        level_fraction=CFG["asperities"]["figure_level_fraction"],
     script:
         "../scripts/contact_figures.py"
 
@@ -141,6 +141,7 @@ rule dynamics_figures:
     params:
         grades=GRADES,
         harmonics=CFG["dynamics"]["harmonics"],
+        mesh_periods=CFG["dynamics"]["figure_mesh_periods"],
     script:
         "../scripts/dynamics_figures.py"
 

@@ -35,11 +35,7 @@ SENSITIVITY_MODEL = canonical(
         },
         "gear": CFG["gear"],
         "mesh_params": CFG["mesh"],
-        "dynamics": {
-            key: value
-            for key, value in CFG["dynamics"].items()
-            if key != "figure_operating_point"
-        },
+        "dynamics": dynamics_options(),
     }
 )
 

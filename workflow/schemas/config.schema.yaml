@@ -185,6 +185,12 @@ properties:
         items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
         default: [0.9, 0.75, 0.5, 0.25]
         description: "flat heights, as fractions of the highest peak (0 < f < 1), at which the catalogue lists l_i, G_i, n_i"
+      figure_level_fraction:
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        default: 0.5
+        description: "flat height (fraction of the highest peak) of the Fig. 10 scatter of l_i, G_i, n_i; must be one of catalogue_levels"
 
   validation:
     type: object
@@ -505,6 +511,7 @@ properties:
       harmonics: {type: integer, minimum: 1, maximum: 50, default: 5, description: "mesh harmonics k f_m whose amplitudes are reported, 1 to 50"}
       vertical_axis: {type: string, enum: [x, y], default: x, description: "which translation of the driving gear is the paper's vertical acceleration (x is near the line of action)"}
       figure_operating_point: {type: string, default: op2, description: "operating point of the Fig. 15 time histories (250 N m, 2000 rpm)"}
+      figure_mesh_periods: {type: integer, minimum: 1, maximum: 1000, default: 5, description: "mesh periods shown in the Fig. 15 time histories, 1 to 1000"}
 
   maps:
     type: object

@@ -9,7 +9,7 @@ with script_logging(snakemake.log[0]):
     runs = {name: read_netcdf(path) for name, path in zip(snakemake.params.grades, snakemake.input.runs)}
     at_speed, at_torque = plotting.operating_point_groups(summary)
     out = snakemake.output
-    plotting.acceleration_figure(runs, 5, out.fig15)
+    plotting.acceleration_figure(runs, snakemake.params.mesh_periods, out.fig15)
     plotting.rms_figure(summary, at_speed, "torque", out.fig16)
     plotting.rms_figure(summary, at_torque, "speed", out.fig17)
     plotting.spectrum_cascade_figure(summary, at_torque, "speed", snakemake.params.harmonics, out.fig18)
