@@ -88,8 +88,12 @@ def test_eq5_round_trips_the_base_diameter_of_a_cosine_bump(fraction):
     l_geometric = base_diameter(r_t, cat.height[0], d, eq5_factor=1)
     # grid error: the truncated disc of radius >= 29 nodes is counted to about 1/r in area
     assert l_geometric[0, 0] == pytest.approx(base, rel=0.02)
+    # eq5_factor=2 is the formula as printed, l = 2 pi r_t / arccos(d / A), evaluated by hand
+    # here; on the bump it gives twice the true base (the reason it is not the default)
     l_printed = base_diameter(r_t, cat.height[0], d, eq5_factor=2)
-    assert l_printed[0, 0] == pytest.approx(2 * l_geometric[0, 0], rel=1e-15)
+    by_hand = 2 * np.pi * r_t[0, 0] / np.arccos(d[0] / cat.height[0])
+    assert l_printed[0, 0] == pytest.approx(by_hand, rel=1e-12)
+    assert l_printed[0, 0] == pytest.approx(2 * base, rel=0.02)
 
 
 def test_truncated_counts_match_a_brute_force_count_and_grow_as_the_flat_descends():

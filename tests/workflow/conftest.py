@@ -36,6 +36,18 @@ def snakemake(workdir: Path, *args: str, check: bool = True) -> subprocess.Compl
     return result
 
 
+def refused_run(workdir: Path, study: dict) -> str:
+    """Write ``study`` to study.yaml, run the workflow on it, and check that it is refused
+    before any job: non-zero exit and no results/. Returns the last line of stderr."""
+    import yaml
+
+    (workdir / "study.yaml").write_text(yaml.safe_dump(study))
+    result = snakemake(workdir, "--cores", "1", "--configfile", "study.yaml", check=False)
+    assert result.returncode != 0, result.stdout
+    assert not (workdir / "results").exists(), "a refused run wrote results/"
+    return result.stderr.strip().splitlines()[-1]
+
+
 def planned_outputs(dry_run_stdout: str) -> set[str]:
     """Output files of the jobs a ``snakemake -n`` run would execute."""
     lines = re.findall(r"^\s+output: (.+)$", dry_run_stdout, flags=re.MULTILINE)

@@ -13,7 +13,7 @@ from roughgear.stages.surfaces import surface_height
 from roughgear.surface import SurfaceSpec
 from roughgear.topography import file_checksum
 
-from .conftest import TEST_CONFIG, copy_project, planned_outputs, snakemake
+from .conftest import TEST_CONFIG, copy_project, planned_outputs, refused_run, snakemake
 
 pytestmark = pytest.mark.workflow
 
@@ -90,9 +90,7 @@ def test_bad_topography_file_stops_before_any_job(tmp_path, content, expected):
     if content is not None:
         (workdir / "data").mkdir()
         (workdir / "data" / "scan.x3p").write_bytes(content)
-    configfile = measured_config(workdir)
-    result = snakemake(workdir, "--cores", "1", "--configfile", configfile, check=False)
-    assert result.returncode != 0
-    lines = [line for line in result.stderr.splitlines() if "roughgear data error" in line]
-    assert len(lines) == 1 and "data/scan.x3p" in lines[0] and expected in lines[0], result.stderr
-    assert not (workdir / "results").exists()
+    study = yaml.safe_load(TEST_CONFIG.read_text())
+    study["surfaces"]["scan"] = {"topography": {"file": "data/scan.x3p"}, "grid_points": 128}
+    last = refused_run(workdir, study)
+    assert last.startswith("roughgear data error: topography file 'data/scan.x3p'") and expected in last, last

@@ -12,7 +12,7 @@ import yaml
 from roughgear.config import load_config
 from roughgear.gear.geometry import mesh_frequency
 
-from .conftest import TEST_CONFIG, copy_project, planned_outputs, snakemake
+from .conftest import TEST_CONFIG, copy_project, planned_outputs, refused_run, snakemake
 
 pytestmark = pytest.mark.workflow
 
@@ -114,21 +114,13 @@ def test_malformed_vibration_file_stops_before_any_job(tmp_path, header, corrupt
     write_csv(workdir / "measured_vibration.csv", time, signal, header)
     study = yaml.safe_load(TEST_CONFIG.read_text())
     study.setdefault("validation", {})["measured_vibration"] = {"op1": "measured_vibration.csv"}
-    (workdir / "study.yaml").write_text(yaml.safe_dump(study))
-    result = snakemake(workdir, "--cores", "1", "--configfile", "study.yaml", check=False)
-    assert result.returncode != 0
-    last = result.stderr.strip().splitlines()[-1]
-    assert last.startswith("roughgear data error: measured_vibration.csv") and expected in last, result.stderr
-    assert not (workdir / "results").exists()
+    last = refused_run(workdir, study)
+    assert last.startswith("roughgear data error: measured_vibration.csv") and expected in last, last
 
 
 def test_measured_file_for_an_unknown_operating_point_stops_before_any_job(tmp_path):
     workdir = copy_project(tmp_path)
     study = yaml.safe_load(TEST_CONFIG.read_text())
     study.setdefault("validation", {})["measured_vibration"] = {"op42": "measured_vibration.csv"}
-    (workdir / "study.yaml").write_text(yaml.safe_dump(study))
-    result = snakemake(workdir, "--cores", "1", "--configfile", "study.yaml", check=False)
-    assert result.returncode != 0
-    last = result.stderr.strip().splitlines()[-1]
+    last = refused_run(workdir, study)
     assert last.startswith("roughgear config error: config.validation.measured_vibration.op42: no such operating point")
-    assert not (workdir / "results").exists()

@@ -10,7 +10,7 @@ import yaml
 
 from roughgear.config import load_config, surface_seeds
 
-from .conftest import TEST_CONFIG, copy_project, planned_outputs, snakemake
+from .conftest import TEST_CONFIG, copy_project, planned_outputs, refused_run, snakemake
 
 pytestmark = pytest.mark.workflow
 
@@ -190,12 +190,8 @@ def test_bad_config_stops_before_any_job_and_writes_nothing(tmp_path, key, path,
             node[part] = dict(source)
         node = node[part]
     node[path[-1]] = value
-    (workdir / "study.yaml").write_text(yaml.safe_dump(study))
-    result = snakemake(workdir, "--cores", "1", "--configfile", "study.yaml", check=False)
-    assert result.returncode != 0
-    last = result.stderr.strip().splitlines()[-1]
-    assert last.startswith("roughgear config error: config." + key), result.stderr
-    assert not (workdir / "results").exists()
+    last = refused_run(workdir, study)
+    assert last.startswith("roughgear config error: config." + key), last
 
 
 @pytest.mark.parametrize("content, expected", [
@@ -210,12 +206,8 @@ def test_malformed_measured_file_stops_before_any_job(tmp_path, content, expecte
     study["specimens"]["cases"] = {"grinding": {"fractal_dimension_profile": 1.4058,
                                                 "fractal_roughness_profile": 2.2826e-10,
                                                 "measured_stiffness": "measured.csv"}}
-    (workdir / "study.yaml").write_text(yaml.safe_dump(study))
-    result = snakemake(workdir, "--cores", "1", "--configfile", "study.yaml", check=False)
-    assert result.returncode != 0
-    last = result.stderr.strip().splitlines()[-1]
-    assert last.startswith("roughgear data error: measured.csv") and expected in last, result.stderr
-    assert not (workdir / "results").exists()
+    last = refused_run(workdir, study)
+    assert last.startswith("roughgear data error: measured.csv") and expected in last, last
 
 
 def _rerun_plan(completed_run, tmp_path, change):
