@@ -344,6 +344,7 @@ def measured_vibration_figure(summary: xr.Dataset, comparison: pd.DataFrame, pat
             colours[str(name)] = line.lines[0].get_color()
         shown = measured[measured["operating_point"].isin(list(points))]
         shared_label = True
+        labelled: set[str] = set()  # one legend entry per grade, not per point
         for (point, _), group in shown.groupby(["operating_point", "measured_file"], sort=True):
             if group["grade"].nunique() > 1:
                 ax.plot(group[column].iloc[:1], group["measured_m_s2"].iloc[:1], "D", color="k", markersize=8,
@@ -352,7 +353,9 @@ def measured_vibration_figure(summary: xr.Dataset, comparison: pd.DataFrame, pat
             else:
                 grade = str(group["grade"].iloc[0])
                 ax.plot(group[column], group["measured_m_s2"], "D", color=colours.get(grade, "k"), markersize=8,
-                        markerfacecolor="none", markeredgewidth=1.5, label=f"{grade} measured ({point})")
+                        markerfacecolor="none", markeredgewidth=1.5,
+                        label=None if grade in labelled else f"{grade} measured")
+                labelled.add(grade)
         fixed = "speed" if along == "torque" else "torque"
         value = float(summary[fixed].sel(operating_point=points[0])) if len(points) else float("nan")
         ax.set_xlabel("input torque (N m)" if along == "torque" else "input speed (rpm)")
