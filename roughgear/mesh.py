@@ -31,7 +31,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from roughgear.gear.geometry import GearGeometry, curvature_radii
+from roughgear.gear.geometry import GearGeometry, curvature_radii, pair_positions
 from roughgear.interpolate import interp_rows, loglog_points
 
 __all__ = [
@@ -284,10 +284,7 @@ def cycle_pair_positions(geometry: GearGeometry,
 
     Pair j is in contact for s_A <= s_j < s_E (reference gear 1.4); j = 0 entered last.
     """
-    u = np.asarray(cycle_position, dtype=np.float64)
-    n_candidates = int(np.floor(geometry.contact_ratio)) + 1
-    s = geometry.s_A + u[:, None] + geometry.base_pitch * np.arange(n_candidates)[None, :]
-    return s, (s >= geometry.s_A) & (s < geometry.s_E)
+    return pair_positions(geometry, np.asarray(cycle_position, dtype=np.float64))
 
 
 def mesh_table(geometry: GearGeometry, law: PairLaw, deflection_grid: NDArray[np.float64],

@@ -34,7 +34,7 @@ from numpy.typing import ArrayLike, NDArray
 from roughgear.dynamics import integrator as _integ
 from roughgear.errors import ConfigError, NumericalError
 from roughgear.interpolate import interp_rows
-from roughgear.gear.geometry import GearGeometry, mesh_frequency
+from roughgear.gear.geometry import GearGeometry, candidate_pairs, mesh_frequency, pair_positions
 
 __all__ = [
     "DOF_NAMES",
@@ -591,13 +591,9 @@ class QuasiStaticMesh:
     pairs_in_contact: NDArray[np.int64]
 
 
-def _candidates(geometry: GearGeometry) -> int:
-    return math.floor(geometry.contact_ratio) + 1
-
-
 def _exit_position(geometry: GearGeometry) -> float:
     """u at which the leading pair leaves at E: (eps - floor(eps)) p_b (0 if eps is integral)."""
-    u = geometry.path_length - math.floor(geometry.contact_ratio) * geometry.base_pitch
+    u = geometry.path_length - (candidate_pairs(geometry) - 1) * geometry.base_pitch
     return 0.0 if u < 1e-9 * geometry.base_pitch else u
 
 
@@ -636,10 +632,7 @@ def quasi_static_mesh(
     g = system.geometry
     f_total = system.static_mesh_force if mesh_force is None else _positive("mesh_force", mesh_force)
     u = np.mod(np.atleast_1d(np.asarray(mesh_position, dtype=np.float64)), g.base_pitch)
-    n_cand = _candidates(g)
-    j = np.arange(n_cand)
-    s = g.s_A + u[:, None] + j[None, :] * g.base_pitch
-    in_contact = (s >= g.s_A) & (s < g.s_E)
+    s, in_contact = pair_positions(g, u)
     table = system.pair_force
     cols = interp_rows(table.position, table.force, s) * in_contact[..., None]
     total = cols.sum(axis=1)
@@ -836,9 +829,8 @@ def total_energy(system: GearSystem, state: ArrayLike, mesh_position: float) -> 
     x, xd = y[:6], y[6:]
     g = system.geometry
     lam = float(system.coupling_vector @ x)
-    n_cand = _candidates(g)
-    s = g.s_A + float(mesh_position) + np.arange(n_cand) * g.base_pitch
-    s = s[(s >= g.s_A) & (s < g.s_E)]
+    s, in_contact = pair_positions(g, float(mesh_position))
+    s = s[in_contact]
     mesh = float(np.sum(mesh_potential_energy(system.pair_force, s, lam)))
     kinetic = 0.5 * float(xd @ (system.mass_vector * xd))
     bearing = 0.5 * float(x @ (system.bearing_stiffness_vector * x))
@@ -1179,7 +1171,7 @@ def simulate(
             "periods or a higher speed)"
         )
     grid = _integ.StepGrid(
-        mesh_period=t_m, exit_time=t_exit, candidates=_candidates(g), steps_first=n1,
+        mesh_period=t_m, exit_time=t_exit, candidates=candidate_pairs(g), steps_first=n1,
         steps_second=n2, mesh_speed=mesh_speed,
     )
     static = static_equilibrium(system, 0.0)

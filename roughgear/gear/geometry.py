@@ -25,6 +25,8 @@ __all__ = [
     "GearGeometry",
     "GearPair",
     "ToothGeometry",
+    "candidate_pairs",
+    "pair_positions",
     "contact_positions",
     "contact_radii",
     "curvature_radii",
@@ -631,13 +633,41 @@ def contact_positions(
     u = (eps_alpha - 1) p_b the leaving pair no longer does (sheet's intervals).
     """
     theta = np.asarray(roll_angle, dtype=np.float64)
-    p_b = geometry.base_pitch
-    u = np.mod(geometry.driving.base_radius * theta, p_b)
-    n_candidates = math.floor(geometry.contact_ratio) + 1
-    j = np.arange(n_candidates, dtype=np.float64)
-    positions = geometry.s_A + u[..., None] + j * p_b
-    in_contact = (positions >= geometry.s_A) & (positions < geometry.s_E)
-    return positions, in_contact
+    return pair_positions(geometry, np.mod(geometry.driving.base_radius * theta, geometry.base_pitch))
+
+
+def candidate_pairs(geometry: GearGeometry) -> int:
+    """Tooth pairs that can be in contact at once: floor(eps_alpha) + 1 (sheet Section 1.4)."""
+    return math.floor(geometry.contact_ratio) + 1
+
+
+def pair_positions(geometry: GearGeometry,
+                   mesh_position: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
+    """Contact-path positions of the candidate pairs and which of them are in contact.
+
+    The one statement of the rule that the mesh tables, the quasi-static solve and the
+    dynamics share (the numba integrator repeats it in its own loop, with the same
+    :func:`candidate_pairs`).
+
+    Parameters
+    ----------
+    geometry : GearGeometry
+        Pair geometry.
+    mesh_position : array_like
+        u in [0, p_b): driving roll r_bp theta_p since a pair entered at A [m]. Any shape.
+
+    Returns
+    -------
+    positions : numpy.ndarray
+        s_j = s_A + u + j p_b [m], shape ``u.shape + (candidate_pairs,)``; j = 0 is the
+        pair that entered last (nearest the driving root).
+    in_contact : numpy.ndarray of bool
+        True where s_A <= s_j < s_E (half-open, so the count is right-continuous in u).
+    """
+    u = np.asarray(mesh_position, dtype=np.float64)
+    j = np.arange(candidate_pairs(geometry), dtype=np.float64)
+    positions = geometry.s_A + u[..., None] + j * geometry.base_pitch
+    return positions, (positions >= geometry.s_A) & (positions < geometry.s_E)
 
 
 def pairs_in_contact(geometry: GearGeometry, roll_angle: ArrayLike) -> NDArray[np.int64]:
