@@ -158,7 +158,8 @@ def _branch(value: Any, schema: Mapping[str, Any], root: Mapping[str, Any]) -> M
 
 
 def _coerce_numbers(value: Any, schema: Mapping[str, Any], root: Mapping[str, Any]) -> Any:
-    """Convert numeric strings where the schema expects numbers (YAML 1.1 '1e-9')."""
+    """Convert numeric strings where the schema expects numbers (YAML 1.1 '1e-9'), and
+    'true'/'false' where it expects a boolean."""
     schema = _branch(value, schema, root)
     merged: dict[str, Any] = dict(schema)
     for sub in schema.get("allOf", []):
@@ -166,6 +167,9 @@ def _coerce_numbers(value: Any, schema: Mapping[str, Any], root: Mapping[str, An
         merged.setdefault("properties", {})
         merged["properties"] = {**sub.get("properties", {}), **merged["properties"]}
         merged.setdefault("type", sub.get("type"))
+    if isinstance(value, str) and value.lower() in ("true", "false") and (
+            merged.get("type") == "boolean" or any(item is True for item in merged.get("enum", []))):
+        return value.lower() == "true"  # `snakemake --config` passes true/false as text
     if merged.get("type") in ("number", "integer") and isinstance(value, str):
         try:
             return int(value) if merged["type"] == "integer" else float(value)

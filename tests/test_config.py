@@ -147,3 +147,14 @@ def test_figure_level_must_be_a_catalogue_level():
         validate_config(config)
     config["asperities"]["figure_level_fraction"] = 0.5
     assert validate_config(config)["dynamics"]["figure_mesh_periods"] == 5
+
+
+def test_booleans_given_as_text_are_converted_where_the_schema_wants_one():
+    """`snakemake --config 'bem={"enabled": true}'` hands the value over as the text 'true'."""
+    config = copy.deepcopy(GOOD)
+    config["bem"] = {"enabled": "false", "plasticity": "True"}
+    checked = validate_config(config)
+    assert checked["bem"]["enabled"] is False and checked["bem"]["plasticity"] is True
+    config["bem"] = {"enabled": "yes"}
+    with pytest.raises(ConfigError, match=r"config\.bem\.enabled = 'yes': must be one of"):
+        validate_config(config)
