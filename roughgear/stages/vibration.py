@@ -62,6 +62,7 @@ def vibration_comparison_job(summary: xr.Dataset, files: Mapping[str, Mapping[st
     surfaces = [str(s) for s in summary["surface"].values]
     points = [str(p) for p in summary["operating_point"].values]
     rows = []
+    measured_of: dict[tuple[str, str], dict[str, float]] = {}  # one file may serve every grade
     for point in sorted(files):
         if point not in points:
             raise DataError(f"operating point {point!r} is not in the dynamics summary; known: {', '.join(points)}")
@@ -70,8 +71,12 @@ def vibration_comparison_job(summary: xr.Dataset, files: Mapping[str, Mapping[st
                 raise DataError(f"grade {grade!r} is not in the dynamics summary; known: {', '.join(surfaces)}")
             run = summary.sel(surface=grade, operating_point=point)
             f_m = float(run["mesh_frequency"].mean("seed"))
-            record = read_measured_vibration(files[point][grade], f_m, n_harmonics)
-            measured = vibration_metrics(record.acceleration, record.rate, f_m, n_harmonics)
+            key = (point, files[point][grade])
+            if key not in measured_of:
+                record = read_measured_vibration(files[point][grade], f_m, n_harmonics)
+                measured_of[key] = {**vibration_metrics(record.acceleration, record.rate, f_m, n_harmonics),
+                                    "rate": record.rate, "path": record.path}
+            measured = measured_of[key]
             simulated = {name: run[variable] for name, variable in _SIMULATED.items()}
             simulated.update({f"harmonic_{k}": run["harmonic_amplitude"].sel(harmonic=k)
                               for k in range(1, n_harmonics + 1)})
@@ -89,6 +94,6 @@ def vibration_comparison_job(summary: xr.Dataset, files: Mapping[str, Mapping[st
                     "measured_m_s2": measured[metric], "simulated_m_s2": mean, "simulated_sd_m_s2": spread,
                     "relative_error": (mean - measured[metric]) / measured[metric] if measured[metric] != 0 else np.nan,
                     "seeds": int(values.size), "measured_periods": measured["periods"],
-                    "sampling_rate_Hz": record.rate, "measured_file": record.path,
+                    "sampling_rate_Hz": measured["rate"], "measured_file": measured["path"],
                 })
     return pd.DataFrame(rows, columns=list(COMPARISON_COLUMNS))

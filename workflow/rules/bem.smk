@@ -19,7 +19,10 @@ BEM_CODE = CONTACT_CODE + [
 # with the contact file)
 BEM_CASES = [(name, seed) for name in bem_surfaces(CFG) for seed in CFG["bem"]["seeds"]]
 BEM_PARAMS = canonical(
-    {key: CFG["bem"][key] for key in ("levels", "plasticity", "tolerance")}
+    {
+        key: CFG["bem"][key]
+        for key in ("levels", "plasticity", "tolerance", "stiffness_step")
+    }
 )
 BEM_CURVES = [f"results/contact/{name}/seed{seed}_bem.nc" for name, seed in BEM_CASES]
 BEM_CONTACT = [f"results/contact/{name}/seed{seed}.nc" for name, seed in BEM_CASES]

@@ -344,6 +344,12 @@ properties:
         maximum: 1.0e-3
         default: 1.0e-6
         description: "relative solver tolerance (penetration error / approach, change of the total force), 0 < tolerance <= 1e-3"
+      stiffness_step:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.2
+        default: 0.01
+        description: "half-width h of the centred difference K = (P(d - h) - P(d + h)) / 2h, as a fraction of the approach, 0 < h <= 0.2"
 
   specimens:
     type: object
