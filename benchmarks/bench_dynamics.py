@@ -29,9 +29,16 @@ from scipy.integrate import solve_ivp
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _timing import best_time, report  # noqa: E402
 
-from roughgear.dynamics import GearSystem, linear_pair_force_table, rms, simulate  # noqa: E402
-from roughgear.dynamics import model as dynamics_model  # noqa: E402
+from roughgear.dynamics import (  # noqa: E402
+    GearSystem,
+    linear_pair_force_table,
+    mean_mesh_stiffness,
+    rms,
+    simulate,
+    static_equilibrium,
+)
 from roughgear.dynamics.integrator import ReferenceRightHandSide  # noqa: E402
+from roughgear.dynamics.simulation import model_arrays  # noqa: E402
 from roughgear.gear.geometry import GearPair, gear_geometry  # noqa: E402
 from roughgear.gear.tooth_stiffness import pair_stiffness_linear  # noqa: E402
 
@@ -60,11 +67,11 @@ def compiled(system: GearSystem):
 
 def baseline(system: GearSystem, result) -> tuple[float, float]:
     """RK45 over the same second; RMS of xdd_p and ydd_p at the same output instants."""
-    k_mean = dynamics_model.mean_mesh_stiffness(system)
+    k_mean = mean_mesh_stiffness(system)
     c_m = 2.0 * system.mesh_damping_ratio * math.sqrt(k_mean * system.equivalent_mass)
-    rhs = ReferenceRightHandSide(dynamics_model._model_arrays(system, c_m), 1.0 / result.mesh_frequency)
+    rhs = ReferenceRightHandSide(model_arrays(system, c_m), 1.0 / result.mesh_frequency)
     t_m = 1.0 / result.mesh_frequency
-    y0 = dynamics_model.static_equilibrium(system).state
+    y0 = static_equilibrium(system).state
     scale = np.abs(y0[:6]) + 1e-12
     atol = ATOL_SCALE * np.concatenate([scale, scale * 2.0 * math.pi * 5e3])
     sol = solve_ivp(rhs, (0.0, (DISCARD + RECORD) * t_m), y0, method="RK45", t_eval=result.time,

@@ -28,11 +28,12 @@ elastoplastic contact between rough surfaces. Appl. Surf. Sci. 425:1138-1157.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal
+from typing import Literal, get_args
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from roughgear import checks
 from roughgear.errors import ConfigError
 
 __all__ = [
@@ -81,51 +82,6 @@ KE_LOAD_EXPONENTS: tuple[float, float, float, float] = (1.5, 1.425, 1.263, 1.0)
 PlasticStiffness = Literal["derivative", "zero"]
 
 
-def _check_positive(
-    name: str, value: ArrayLike, *, allow_zero: bool = False
-) -> NDArray[np.float64]:
-    """Return ``value`` as float64, raising ConfigError unless every entry is finite and > 0."""
-    try:
-        array = np.asarray(value, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise ConfigError(
-            f"{name} = {value!r} is not numeric; allowed: finite real numbers"
-        ) from exc
-    bad = ~np.isfinite(array) | ((array < 0.0) if allow_zero else (array <= 0.0))
-    if np.any(bad):
-        first = array[bad].flat[0] if array.ndim else array
-        allowed = ">= 0" if allow_zero else "> 0"
-        raise ConfigError(f"{name} = {first!r} is out of range; allowed: finite, {allowed}")
-    return array
-
-
-def _check_poisson(name: str, value: ArrayLike) -> NDArray[np.float64]:
-    array = np.asarray(value, dtype=np.float64)
-    bad = ~np.isfinite(array) | (array <= -1.0) | (array > 0.5)
-    if np.any(bad):
-        first = array[bad].flat[0] if array.ndim else array
-        raise ConfigError(f"{name} = {first!r} is out of range; allowed: -1 < nu <= 0.5")
-    return array
-
-
-def _check_fractal_dimension(name: str, value: ArrayLike) -> NDArray[np.float64]:
-    array = np.asarray(value, dtype=np.float64)
-    bad = ~np.isfinite(array) | (array <= 1.0) | (array >= 2.0)
-    if np.any(bad):
-        first = array[bad].flat[0] if array.ndim else array
-        raise ConfigError(
-            f"{name} = {first!r} is out of range; allowed: 1 < D < 2 (profile dimension D = D3 - 1)"
-        )
-    return array
-
-
-def _check_plastic_stiffness(value: str) -> None:
-    if value not in ("derivative", "zero"):
-        raise ConfigError(
-            f"plastic_stiffness = {value!r} is not allowed; allowed: 'derivative', 'zero'"
-        )
-
-
 def effective_modulus(E1: float, nu1: float, E2: float, nu2: float) -> float:
     """Hertz equivalent modulus of two elastic bodies.
 
@@ -155,10 +111,10 @@ def effective_modulus(E1: float, nu1: float, E2: float, nu2: float) -> float:
     ----------
     Johnson K.L. (1985). Contact Mechanics. Cambridge University Press, Ch. 4.
     """
-    e1 = float(_check_positive("E1", E1))
-    e2 = float(_check_positive("E2", E2))
-    n1 = float(_check_poisson("nu1", nu1))
-    n2 = float(_check_poisson("nu2", nu2))
+    e1 = float(checks.positive_values("E1", E1))
+    e2 = float(checks.positive_values("E2", E2))
+    n1 = float(checks.poisson_ratio("nu1", nu1))
+    n2 = float(checks.poisson_ratio("nu2", nu2))
     return 1.0 / ((1.0 - n1 * n1) / e1 + (1.0 - n2 * n2) / e2)
 
 
@@ -189,7 +145,7 @@ def hardness_coefficient(poisson_ratio: ArrayLike) -> float | NDArray[np.float64
     ----------
     Chang W.R., Etsion I., Bogy D.B. (1987). J. Tribol. 109:257-263.
     """
-    nu = _check_poisson("poisson_ratio", poisson_ratio)
+    nu = checks.poisson_ratio("poisson_ratio", poisson_ratio)
     coefficient = 0.454 + 0.41 * nu
     return float(coefficient) if coefficient.ndim == 0 else coefficient
 
@@ -224,9 +180,9 @@ class Material:
     poisson_ratio: float
 
     def __post_init__(self) -> None:
-        _check_positive("material.effective_modulus", self.effective_modulus)
-        _check_positive("material.hardness", self.hardness)
-        _check_poisson("material.poisson_ratio", self.poisson_ratio)
+        checks.positive_values("material.effective_modulus", self.effective_modulus)
+        checks.positive_values("material.hardness", self.hardness)
+        checks.poisson_ratio("material.poisson_ratio", self.poisson_ratio)
 
     @property
     def hardness_coefficient(self) -> float:
@@ -316,7 +272,7 @@ def critical_interference(tip_radius: ArrayLike, material: Material) -> NDArray[
     ----------
     Kogut L., Etsion I. (2002). J. Appl. Mech. 69:657-662.
     """
-    radius = _check_positive("tip_radius", tip_radius)
+    radius = checks.positive_values("tip_radius", tip_radius)
     return _yield_parameter(material) ** 2 * radius
 
 
@@ -389,7 +345,7 @@ def kogut_etsion_ratios(
     and 4/K; the sheet quotes them rounded (1.957, 2.358). Using the exact products keeps
     k = dP/d(delta) inside every regime.
     """
-    _check_plastic_stiffness(plastic_stiffness)
+    checks.choice("plastic_stiffness", plastic_stiffness, get_args(PlasticStiffness))
     w = np.asarray(normalised_interference, dtype=np.float64)
     code = np.asarray(regime)
     if np.any((code < REGIME_ELASTIC) | (code > REGIME_PLASTIC)):
@@ -476,15 +432,15 @@ def kogut_etsion(
     ----------
     Kogut L., Etsion I. (2002). J. Appl. Mech. 69:657-662.
     """
-    _check_plastic_stiffness(plastic_stiffness)
+    checks.choice("plastic_stiffness", plastic_stiffness, get_args(PlasticStiffness))
     delta = np.asarray(interference, dtype=np.float64)
     if not np.all(np.isfinite(delta)):
         raise ConfigError("interference contains a non-finite value; allowed: finite numbers, m")
-    radius = _check_positive("tip_radius", tip_radius)
+    radius = checks.positive_values("tip_radius", tip_radius)
     if critical is None:
         delta_c = _yield_parameter(material) ** 2 * radius
     else:
-        delta_c = _check_positive("critical", critical)
+        delta_c = checks.positive_values("critical", critical)
     delta, radius, delta_c = np.broadcast_arrays(delta, radius, delta_c)
 
     w = delta / delta_c
@@ -535,9 +491,9 @@ def cosine_amplitude(
     -----
     Amplitude of paper Eq. 4; reference sheet B.3.
     """
-    length = _check_positive("base_diameter", base_diameter)
-    dim = _check_fractal_dimension("fractal_dimension_profile", fractal_dimension_profile)
-    rough = _check_positive("fractal_roughness", fractal_roughness)
+    length = checks.positive_values("base_diameter", base_diameter)
+    dim = checks.profile_fractal_dimension("fractal_dimension_profile", fractal_dimension_profile)
+    rough = checks.positive_values("fractal_roughness", fractal_roughness)
     return rough ** (dim - 1.0) * length ** (2.0 - dim)
 
 
@@ -560,8 +516,8 @@ def cosine_tip_radius(height: ArrayLike, base_diameter: ArrayLike) -> NDArray[np
     -----
     Reference sheet B.3; equals ``l^D / (pi^2 G^(D-1))`` of paper Eq. 4.
     """
-    h = _check_positive("height", height)
-    length = _check_positive("base_diameter", base_diameter)
+    h = checks.positive_values("height", height)
+    length = checks.positive_values("base_diameter", base_diameter)
     return length**2 / (np.pi**2 * h)
 
 
@@ -588,9 +544,9 @@ def fractal_roughness_from_cosine(
     -----
     Paper Eq. 5, last line; reference sheet D.1 step 6 and D.2 item 4.
     """
-    h = _check_positive("height", height)
-    length = _check_positive("base_diameter", base_diameter)
-    dim = _check_fractal_dimension("fractal_dimension_profile", fractal_dimension_profile)
+    h = checks.positive_values("height", height)
+    length = checks.positive_values("base_diameter", base_diameter)
+    dim = checks.profile_fractal_dimension("fractal_dimension_profile", fractal_dimension_profile)
     return (h / length ** (2.0 - dim)) ** (1.0 / (dim - 1.0))
 
 
@@ -628,9 +584,9 @@ def fractal_critical_interference(
     ----------
     Yuan Y. et al. (2017). Appl. Surf. Sci. 425:1138-1157.
     """
-    length = _check_positive("base_diameter", base_diameter)
-    dim = _check_fractal_dimension("fractal_dimension_profile", fractal_dimension_profile)
-    rough = _check_positive("fractal_roughness", fractal_roughness)
+    length = checks.positive_values("base_diameter", base_diameter)
+    dim = checks.profile_fractal_dimension("fractal_dimension_profile", fractal_dimension_profile)
+    rough = checks.positive_values("fractal_roughness", fractal_roughness)
     ratio = material.hardness_coefficient * material.hardness / (2.0 * material.effective_modulus)
     return ratio**2 * length**dim / rough ** (dim - 1.0)
 
@@ -671,9 +627,9 @@ def critical_base_diameter(
     ----------
     Majumdar A., Bhushan B. (1991). J. Tribol. 113:1-11.
     """
-    dim = _check_fractal_dimension("fractal_dimension_profile", fractal_dimension_profile)
-    rough = _check_positive("fractal_roughness", fractal_roughness)
-    ratio = _check_positive("interference_ratio", interference_ratio)
+    dim = checks.profile_fractal_dimension("fractal_dimension_profile", fractal_dimension_profile)
+    rough = checks.positive_values("fractal_roughness", fractal_roughness)
+    ratio = checks.positive_values("interference_ratio", interference_ratio)
     modulus_ratio = (
         2.0 * material.effective_modulus / (material.hardness_coefficient * material.hardness)
     )

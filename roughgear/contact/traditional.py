@@ -13,9 +13,9 @@ integrand is a power law of the spot area):
   level-n asperity constants, the regime following from the area.
 
 Both return load, stiffness and real area as functions of the largest spot area a_L;
-:func:`traditional_curve` turns that into stiffness at given loads (sheet C.4). The
-``*_quadrature`` functions integrate the per-spot laws numerically and exist to check
-the closed forms.
+:func:`traditional_curve` turns that into stiffness at given loads (sheet C.4). Their
+quadrature twins, which integrate the per-spot laws numerically to check the closed forms,
+are in :mod:`roughgear.contact.traditional_quadrature`.
 
 References
 ----------
@@ -36,13 +36,14 @@ from __future__ import annotations
 
 import inspect
 import math
-from dataclasses import dataclass
 from collections.abc import Callable
-from typing import Any, Literal
+from dataclasses import dataclass
+from typing import Any, Literal, get_args
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from roughgear import checks
 from roughgear.contact.laws import (
     KE_AREA_COEFFICIENTS,
     KE_AREA_EXPONENTS,
@@ -52,12 +53,7 @@ from roughgear.contact.laws import (
     REGIME_LIMITS,
     Material,
     PlasticStiffness,
-    _check_fractal_dimension,
-    _check_plastic_stiffness,
-    _check_positive,
     critical_base_diameter,
-    kogut_etsion,
-    kogut_etsion_ratios,
 )
 from roughgear.errors import ConfigError, NumericalError
 
@@ -70,8 +66,6 @@ __all__ = [
     "critical_spot_area",
     "traditional_t1",
     "traditional_t2",
-    "traditional_t1_quadrature",
-    "traditional_t2_quadrature",
     "traditional_curve",
     "traditional_load_range",
 ]
@@ -79,6 +73,7 @@ __all__ = [
 DomainExtension = float | Literal["wang_komvopoulos"]
 ElasticStiffness = Literal["hertz", "jiang"]
 LevelWeight = Literal["literal", "per_level"]
+TraditionalModel = Literal["T1", "T2"]
 
 
 @dataclass(frozen=True)
@@ -135,7 +130,7 @@ class TraditionalCurve:
 
 
 def _scalar_fractal_dimension(value: float) -> float:
-    return float(_check_fractal_dimension("fractal_dimension_profile", value))
+    return float(checks.profile_fractal_dimension("fractal_dimension_profile", value))
 
 
 def _resolve_domain_extension(value: DomainExtension, dimension: float) -> float:
@@ -146,18 +141,12 @@ def _resolve_domain_extension(value: DomainExtension, dimension: float) -> float
                 "'wang_komvopoulos'"
             )
         return float(domain_extension_factor(dimension))
-    psi = float(_check_positive("domain_extension", value))
+    psi = float(checks.positive_values("domain_extension", value))
     if psi < 1.0:
         raise ConfigError(
             f"domain_extension = {psi!r} is out of range; allowed: >= 1 or 'wang_komvopoulos'"
         )
     return psi
-
-
-def _check_choice(name: str, value: Any, allowed: tuple[str, ...]) -> None:
-    if value not in allowed:
-        listed = ", ".join(repr(item) for item in allowed)
-        raise ConfigError(f"{name} = {value!r} is not allowed; allowed: {listed}")
 
 
 def _log_power_integral(s: ArrayLike, ln_lo: ArrayLike, ln_hi: ArrayLike) -> NDArray[np.float64]:
@@ -184,16 +173,6 @@ def _log_power_integral(s: ArrayLike, ln_lo: ArrayLike, ln_hi: ArrayLike) -> NDA
         neg = valid & (s < 0.0)
         out[neg] = s[neg] * ln_lo[neg] + np.log(-np.expm1(s[neg] * span[neg])) - np.log(-s[neg])
     return out
-
-
-def _simpson_uniform(values: NDArray[np.float64], step: NDArray[np.float64]) -> NDArray[np.float64]:
-    """Composite Simpson rule along the last axis (odd number of equally spaced points)."""
-    return (step / 3.0) * (
-        values[..., 0]
-        + values[..., -1]
-        + 4.0 * values[..., 1:-1:2].sum(axis=-1)
-        + 2.0 * values[..., 2:-1:2].sum(axis=-1)
-    )
 
 
 # --------------------------------------------------------------------------------------
@@ -225,7 +204,7 @@ def domain_extension_factor(fractal_dimension_profile: ArrayLike) -> NDArray[np.
     ----------
     Wang S., Komvopoulos K. (1994). J. Tribol. 116:812-823.
     """
-    dim = _check_fractal_dimension("fractal_dimension_profile", fractal_dimension_profile)
+    dim = checks.profile_fractal_dimension("fractal_dimension_profile", fractal_dimension_profile)
     ratio = (2.0 - dim) / dim
 
     def residual(psi: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -274,8 +253,8 @@ def size_distribution(
     """
     dim = _scalar_fractal_dimension(fractal_dimension_profile)
     psi = _resolve_domain_extension(domain_extension, dim)
-    a = _check_positive("area", area)
-    a_large = _check_positive("largest_area", largest_area)
+    a = checks.positive_values("area", area)
+    a_large = checks.positive_values("largest_area", largest_area)
     density = (
         0.5 * dim * psi ** ((2.0 - dim) / 2.0) * a_large ** (dim / 2.0) * a ** (-(dim + 2.0) / 2.0)
     )
@@ -313,16 +292,14 @@ def frequency_index_range(
     Reference sheet C.2 step 1 (L = 0.8 mm gives n_min = 18). A tiny tolerance (1e-9 in
     the index) keeps exact powers of gamma on their own level.
     """
-    length = float(_check_positive("sample_length", sample_length))
-    cutoff = float(_check_positive("cutoff_length", cutoff_length))
+    length = float(checks.positive_values("sample_length", sample_length))
+    cutoff = float(checks.positive_values("cutoff_length", cutoff_length))
     if cutoff >= length:
         raise ConfigError(
             f"cutoff_length = {cutoff!r} is out of range; allowed: 0 < L_s < {length!r}"
         )
-    g = float(_check_positive("gamma", gamma))
-    if g <= 1.0:
-        raise ConfigError(f"gamma = {g!r} is out of range; allowed: > 1")
-    ref = float(_check_positive("reference_length", reference_length))
+    g = checks.in_range("gamma", gamma, 1.0, low_open=True)
+    ref = float(checks.positive_values("reference_length", reference_length))
     n_min = math.ceil(math.log(ref / length) / math.log(g) - 1e-9)
     n_max = math.floor(math.log(ref / cutoff) / math.log(g) + 1e-9)
     return int(n_min), int(n_max)
@@ -444,13 +421,12 @@ def _t1_setup(
     smallest_area: float,
     domain_extension: DomainExtension,
 ) -> _T1Setup:
-    if not isinstance(material, Material):
-        raise ConfigError(f"material = {material!r} is not allowed; allowed: a Material")
+    checks.instance("material", material, Material)
     dim = _scalar_fractal_dimension(fractal_dimension_profile)
-    rough = float(_check_positive("fractal_roughness", fractal_roughness))
-    _check_plastic_stiffness(plastic_stiffness)
-    _check_choice("elastic_stiffness", elastic_stiffness, ("hertz", "jiang"))
-    a_min = float(_check_positive("smallest_area", smallest_area, allow_zero=True))
+    rough = float(checks.positive_values("fractal_roughness", fractal_roughness))
+    checks.choice("plastic_stiffness", plastic_stiffness, get_args(PlasticStiffness))
+    checks.choice("elastic_stiffness", elastic_stiffness, get_args(ElasticStiffness))
+    a_min = float(checks.positive_values("smallest_area", smallest_area, allow_zero=True))
     if plastic_stiffness == "derivative" and a_min == 0.0:
         raise ConfigError(
             "smallest_area = 0.0 is out of range with plastic_stiffness = 'derivative' (the "
@@ -555,7 +531,7 @@ def traditional_t1(
         smallest_area,
         domain_extension,
     )
-    a_large = _check_positive("largest_area", largest_area)
+    a_large = checks.positive_values("largest_area", largest_area)
     dim = setup.dimension
     e_star = material.effective_modulus
     c = math.pi * material.hardness_coefficient * material.hardness / (2.0 * e_star)
@@ -622,114 +598,6 @@ def _distribution_area(
     )
 
 
-def traditional_t1_quadrature(
-    largest_area: ArrayLike,
-    *,
-    fractal_dimension_profile: float,
-    fractal_roughness: float,
-    material: Material,
-    plastic_stiffness: PlasticStiffness,
-    elastic_stiffness: ElasticStiffness = "hertz",
-    smallest_area: float,
-    domain_extension: DomainExtension = 1.0,
-    points_per_regime: int = 801,
-) -> TraditionalResponse:
-    """Version T1 by numerical quadrature of the per-spot K-E laws (a check of the closed form).
-
-    Parameters
-    ----------
-    largest_area, fractal_dimension_profile, fractal_roughness, material
-        As :func:`traditional_t1`.
-    plastic_stiffness, elastic_stiffness, domain_extension
-        As :func:`traditional_t1`.
-    smallest_area : float
-        a_min, m^2 (> 0, required: a log grid needs a finite lower end).
-    points_per_regime : int, optional
-        Odd number of log-spaced nodes of the composite Simpson rule in each regime piece.
-
-    Returns
-    -------
-    TraditionalResponse
-        As :func:`traditional_t1`.
-
-    Notes
-    -----
-    Each spot is evaluated by :func:`~roughgear.contact.laws.kogut_etsion` at its own
-    (delta, R), independently of the power-law algebra of the closed form. The grid is
-    split at the regime limits (nodes kept 1e-10 in ln a inside each piece, so the law's
-    jumps are never straddled), and Simpson's rule in ln a is applied piecewise. Memory
-    grows as ``largest_area.size * 4 * points_per_regime``.
-    """
-    setup = _t1_setup(
-        fractal_dimension_profile,
-        fractal_roughness,
-        material,
-        plastic_stiffness,
-        elastic_stiffness,
-        smallest_area,
-        domain_extension,
-    )
-    if setup.smallest_area <= 0.0:
-        raise ConfigError(f"smallest_area = {smallest_area!r} is out of range; allowed: > 0 m^2")
-    m = _check_points(points_per_regime)
-    a_large = _check_positive("largest_area", largest_area)
-    shape = a_large.shape
-    a_flat = a_large.reshape(-1)
-    ln_lo, ln_hi = _t1_bounds(setup, np.log(a_flat))
-    nodes, step = _log_nodes(ln_lo, ln_hi, m)  # (N, 4, m), (N, 4)
-    area = np.exp(nodes)
-    dim, rough = setup.dimension, setup.roughness
-    interference = rough ** (dim - 1.0) * area ** ((2.0 - dim) / 2.0)
-    radius = area ** (dim / 2.0) / (math.pi**2 * rough ** (dim - 1.0))
-    response = kogut_etsion(interference, radius, material, plastic_stiffness=plastic_stiffness)
-    stiffness = response.stiffness
-    if elastic_stiffness == "jiang":
-        stiffness = np.where(
-            response.regime == REGIME_ELASTIC, stiffness * math.sqrt(math.pi), stiffness
-        )
-    weight = area * size_distribution(area, a_flat[:, None, None], dim, domain_extension=setup.psi)
-
-    def integrate(quantity: NDArray[np.float64]) -> NDArray[np.float64]:
-        return _simpson_uniform(quantity * weight, step).sum(axis=-1).reshape(shape)
-
-    return TraditionalResponse(
-        largest_area=a_large,
-        load=integrate(response.load),
-        stiffness=integrate(stiffness),
-        real_area=integrate(response.area),
-        distribution_area=integrate(area),
-    )
-
-
-def _check_points(points: int) -> int:
-    if (
-        isinstance(points, bool)
-        or not isinstance(points, (int, np.integer))
-        or points < 3
-        or points % 2 == 0
-    ):
-        raise ConfigError(
-            f"points_per_regime = {points!r} is not allowed; allowed: odd integer >= 3"
-        )
-    return int(points)
-
-
-def _log_nodes(
-    ln_lo: NDArray[np.float64], ln_hi: NDArray[np.float64], points: int
-) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Equally spaced nodes in ln a inside each piece (1e-10 margin); empty pieces get step 0."""
-    margin = 1e-10
-    lo = ln_lo + margin
-    hi = ln_hi - margin
-    empty = ~(hi > lo)
-    lo = np.where(empty, ln_hi, lo)
-    hi = np.where(empty, ln_hi, hi)
-    fraction = np.linspace(0.0, 1.0, points)
-    nodes = lo[..., None] + (hi - lo)[..., None] * fraction
-    step = (hi - lo) / (points - 1)
-    return nodes, step
-
-
 # --------------------------------------------------------------------------------------
 # Version T2 (sheet C.2, literal paper Eq. 9)
 # --------------------------------------------------------------------------------------
@@ -761,26 +629,20 @@ def _t2_setup(
     reference_length: float,
     domain_extension: DomainExtension,
 ) -> _T2Setup:
-    if not isinstance(material, Material):
-        raise ConfigError(f"material = {material!r} is not allowed; allowed: a Material")
+    checks.instance("material", material, Material)
     dim = _scalar_fractal_dimension(fractal_dimension_profile)
-    rough = float(_check_positive("fractal_roughness", fractal_roughness))
-    for name, value in (("level_min", level_min), ("level_max", level_max)):
-        if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
-            raise ConfigError(
-                f"{name} = {value!r} is not allowed; allowed: an integer frequency index"
-            )
+    rough = float(checks.positive_values("fractal_roughness", fractal_roughness))
+    checks.integer("level_min", level_min)
+    checks.integer("level_max", level_max)
     if level_max < level_min:
         raise ConfigError(
             f"level_max = {level_max!r} is out of range; allowed: >= level_min = {level_min!r}"
         )
-    _check_choice("level_weight", level_weight, ("literal", "per_level"))
-    a_min = float(_check_positive("smallest_area", smallest_area))
-    _check_plastic_stiffness(plastic_stiffness)
-    g = float(_check_positive("gamma", gamma))
-    if g <= 1.0:
-        raise ConfigError(f"gamma = {g!r} is out of range; allowed: > 1")
-    ref = float(_check_positive("reference_length", reference_length))
+    checks.choice("level_weight", level_weight, get_args(LevelWeight))
+    a_min = float(checks.positive_values("smallest_area", smallest_area))
+    checks.choice("plastic_stiffness", plastic_stiffness, get_args(PlasticStiffness))
+    g = checks.in_range("gamma", gamma, 1.0, low_open=True)
+    ref = float(checks.positive_values("reference_length", reference_length))
     psi = _resolve_domain_extension(domain_extension, dim)
 
     levels = np.arange(int(level_min), int(level_max) + 1, dtype=np.float64)
@@ -910,7 +772,7 @@ def traditional_t2(
         reference_length,
         domain_extension,
     )
-    a_large = _check_positive("largest_area", largest_area)
+    a_large = checks.positive_values("largest_area", largest_area)
     dim = setup.dimension
     ln_a_large = np.log(a_large)
     ln_lo, ln_hi = _t2_bounds(setup, ln_a_large)
@@ -954,106 +816,13 @@ def traditional_t2(
     )
 
 
-def traditional_t2_quadrature(
-    largest_area: ArrayLike,
-    *,
-    fractal_dimension_profile: float,
-    fractal_roughness: float,
-    material: Material,
-    level_min: int,
-    level_max: int,
-    level_weight: LevelWeight,
-    smallest_area: float,
-    plastic_stiffness: PlasticStiffness,
-    gamma: float = 1.5,
-    reference_length: float = 1.0,
-    domain_extension: DomainExtension = 1.0,
-    points_per_regime: int = 801,
-) -> TraditionalResponse:
-    """Version T2 by numerical quadrature (a check of :func:`traditional_t2`).
-
-    Parameters
-    ----------
-    largest_area, fractal_dimension_profile, fractal_roughness, material
-        As :func:`traditional_t2`.
-    level_min, level_max, level_weight, smallest_area, plastic_stiffness
-        As :func:`traditional_t2`.
-    gamma, reference_length, domain_extension
-        As :func:`traditional_t2`.
-    points_per_regime : int, optional
-        Odd number of log-spaced Simpson nodes per (level, regime) piece.
-
-    Returns
-    -------
-    TraditionalResponse
-        As :func:`traditional_t2`, with ``real_area`` from the K-E area law evaluated
-        at the inverted w (a check of the inversion) and ``distribution_area`` from
-        ``integral a n(a) da``.
-
-    Notes
-    -----
-    At every node the regime's w is obtained by inverting its area fit and the K-E
-    law of that regime is evaluated by
-    :func:`~roughgear.contact.laws.kogut_etsion_ratios` (the regime is forced, because
-    T2's area limits let, e.g., EP2 start at w = 5.83 < 6). Memory grows as
-    ``largest_area.size * N_levels * 4 * points_per_regime``.
-    """
-    setup = _t2_setup(
-        fractal_dimension_profile,
-        fractal_roughness,
-        material,
-        level_min,
-        level_max,
-        level_weight,
-        smallest_area,
-        plastic_stiffness,
-        gamma,
-        reference_length,
-        domain_extension,
-    )
-    m = _check_points(points_per_regime)
-    a_large = _check_positive("largest_area", largest_area)
-    shape = a_large.shape
-    a_flat = a_large.reshape(-1)
-    ln_lo, ln_hi = _t2_bounds(setup, np.log(a_flat))  # (N, L, 4)
-    nodes, step = _log_nodes(ln_lo, ln_hi, m)  # (N, L, 4, m)
-    area = np.exp(nodes)
-    critical_area = np.exp(setup.ln_critical_area)[None, :, None, None]
-    regime = np.arange(4)[None, None, :, None]
-    area_coef = np.asarray(KE_AREA_COEFFICIENTS)[regime]
-    area_exp = np.asarray(KE_AREA_EXPONENTS)[regime]
-    w = (area / (critical_area * area_coef)) ** (1.0 / area_exp)
-    area_ratio, load_ratio, stiffness_ratio = kogut_etsion_ratios(
-        w,
-        regime,
-        hardness_coefficient=material.hardness_coefficient,
-        plastic_stiffness=plastic_stiffness,
-    )
-    weight = area * size_distribution(
-        area, a_flat[:, None, None, None], setup.dimension, domain_extension=setup.psi
-    )
-
-    def integrate(quantity: NDArray[np.float64]) -> NDArray[np.float64]:
-        return setup.weight * _simpson_uniform(quantity * weight, step).sum(axis=(-2, -1)).reshape(
-            shape
-        )
-
-    return TraditionalResponse(
-        largest_area=a_large,
-        load=integrate(np.exp(setup.ln_critical_load)[None, :, None, None] * load_ratio),
-        stiffness=integrate(np.exp(setup.ln_stiffness_unit)[None, :, None, None] * stiffness_ratio),
-        real_area=integrate(critical_area * area_ratio),
-        distribution_area=integrate(area),
-    )
-
-
 # --------------------------------------------------------------------------------------
 # K at given loads (sheet C.4)
 # --------------------------------------------------------------------------------------
 
 
 def _model_function(model: str) -> Callable[..., TraditionalResponse]:
-    _check_choice("model", model, ("T1", "T2"))
+    checks.choice("model", model, get_args(TraditionalModel))
     return traditional_t1 if model == "T1" else traditional_t2
 
 
@@ -1104,13 +873,15 @@ def _load_range(
     parameters: dict[str, Any],
 ) -> tuple[Callable[[NDArray[np.float64]], TraditionalResponse], float, float, float, float]:
     """Response in ln a_L, the a_L bracket and the load range up to A_r = A_n."""
-    area_n = float(_check_positive("nominal_area", nominal_area))
+    area_n = float(checks.positive_values("nominal_area", nominal_area))
 
     def response(ln_a: NDArray[np.float64]) -> TraditionalResponse:
         return evaluate_model(np.exp(ln_a), **parameters)
 
     a_min = float(
-        _check_positive("smallest_area", parameters.get("smallest_area", 0.0), allow_zero=True)
+        checks.positive_values(
+            "smallest_area", parameters.get("smallest_area", 0.0), allow_zero=True
+        )
     )
     if a_min >= area_n:
         raise ConfigError(
@@ -1127,7 +898,7 @@ def _load_range(
 
 
 def traditional_load_range(
-    model: Literal["T1", "T2"], *, nominal_area: float, **parameters: Any
+    model: TraditionalModel, *, nominal_area: float, **parameters: Any
 ) -> tuple[float, float]:
     """Loads (N) the traditional model covers: from its smallest spot to A_r = A_n.
 
@@ -1139,7 +910,7 @@ def traditional_load_range(
 
 
 def traditional_curve(
-    model: Literal["T1", "T2"],
+    model: TraditionalModel,
     *,
     loads: ArrayLike,
     nominal_area: float,
@@ -1182,7 +953,7 @@ def traditional_curve(
     ``stiffness / nominal_area`` (N/m^3).
     """
     evaluate_model = _check_parameters(model, parameters)
-    load_target = _check_positive("loads", loads)
+    load_target = checks.positive_values("loads", loads)
     response, ln_lo, ln_max, load_min, load_max = _load_range(evaluate_model, nominal_area, parameters)
     area_n = float(nominal_area)
     too_large = load_target > load_max

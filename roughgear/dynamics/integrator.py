@@ -1,7 +1,7 @@
 """Compiled fixed-step RK4 integration of the 6-DOF spur-gear model, and a plain reference.
 
-This module works on arrays only; :mod:`roughgear.dynamics.model` builds them from a
-:class:`~roughgear.dynamics.model.GearSystem` and calls :func:`integrate`.
+This module works on arrays only; :mod:`roughgear.dynamics.simulation` builds them from a
+:class:`~roughgear.dynamics.system.GearSystem` and calls :func:`integrate`.
 
 State ``y = (X, Xd)`` with ``X = (x_p, y_p, theta_p, x_g, y_g, theta_g)`` (paper Eq. 14).
 Equations of motion in force form (reference sheet Section 4.2, paper Eqs. 13, 15, 16)::
@@ -10,7 +10,9 @@ Equations of motion in force form (reference sheet Section 4.2, paper Eqs. 13, 1
     lambda = b . X,   b = (cos a_w, sin a_w, -R_bp, -cos a_w, -sin a_w, -R_bg)
     F_mesh = max(sum_j F_j(s_j, lambda) + c_m lambdad, 0)  if lambda > 0,  else 0
 
-with ``M``, ``K_b``, ``C_b`` diagonal (zero rotational bearing stiffness and damping).
+with ``M``, ``K_b``, ``C_b`` diagonal (zero rotational bearing stiffness and damping). The
+last line, paper Eq. 15 with contact loss, is :func:`dynamic_mesh_force`, shared by the
+compiled kernel and the plain reference.
 
 Time grid (reference sheet Sections 1.4 and 4.7). Each mesh period is split at the instant a
 pair leaves at the driving tip (mesh position u_exit = (eps_alpha - floor(eps_alpha)) p_b)
@@ -29,9 +31,11 @@ differencing and a jump of the mesh force appears at its true instant.
 
 Implementation: the compiled loop holds the state in tuples of scalars and does its table
 look-ups inline; numba emits reference-count operations whenever an array is passed into a
-helper inside the loop, which cost several times the arithmetic. A plain-Python right-hand
-side of the same model, :class:`ReferenceRightHandSide`, serves as the benchmark baseline
-and as an independent check.
+helper inside the loop, which cost several times the arithmetic. The kernels take their
+inputs and outputs as named tuples (:class:`ModelArrays`, :class:`StepGrid` and private
+ones for the run plan, the table look-up and the output arrays), unpacked once at entry. A
+plain-Python right-hand side of the same model, :class:`ReferenceRightHandSide`, serves as
+the benchmark baseline and as an independent check.
 """
 
 from __future__ import annotations
@@ -39,6 +43,7 @@ from __future__ import annotations
 import bisect
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numba
 import numpy as np
@@ -52,6 +57,7 @@ __all__ = [
     "ReferenceRightHandSide",
     "StepGrid",
     "compiled_rhs",
+    "dynamic_mesh_force",
     "integrate",
 ]
 
@@ -63,9 +69,12 @@ _OK = 0
 _NON_FINITE = 1
 
 
-@dataclass(frozen=True)
-class ModelArrays:
+class ModelArrays(NamedTuple):
     """Arrays and scalars of the model, in the form the compiled kernel takes.
+
+    A named tuple, so that it passes into the compiled kernels as it is (fields resolve at
+    compile time). Arrays are float64 and C-contiguous, scalars Python floats: each
+    combination of field types compiles a kernel of its own.
 
     Attributes
     ----------
@@ -111,9 +120,11 @@ class ModelArrays:
     secant_stiffness: NDArray[np.float64]
 
 
-@dataclass(frozen=True)
-class StepGrid:
+class StepGrid(NamedTuple):
     """The time grid of one mesh period (identical for every period).
+
+    A named tuple passed into the compiled kernel as it is (times and speed as floats,
+    counts as ints).
 
     Attributes
     ----------
@@ -202,6 +213,91 @@ def _grid_info(grid: NDArray[np.float64]) -> tuple[bool, float]:
     return uniform, 1.0 / mean
 
 
+class _TableLookup(NamedTuple):
+    """How the kernel finds the cell of a coordinate on each table grid.
+
+    A uniform grid (to 1e-9 of a step) gives the cell directly from (x - x_0) / step; any
+    other grid is searched (binary search). One (uniform, 1 / mean step) pair per grid.
+    """
+
+    position_uniform: bool
+    position_inverse_step: float
+    deflection_uniform: bool
+    deflection_inverse_step: float
+    secant_position_uniform: bool
+    secant_position_inverse_step: float
+    secant_force_uniform: bool
+    secant_force_inverse_step: float
+
+
+def _table_lookup(model: ModelArrays) -> _TableLookup:
+    return _TableLookup(
+        *_grid_info(model.table_position),
+        *_grid_info(model.table_deflection),
+        *_grid_info(model.secant_position),
+        *_grid_info(model.secant_force),
+    )
+
+
+class _RunPlan(NamedTuple):
+    """What to integrate and record, besides the model and the step grid."""
+
+    update: bool  # coupling == COUPLING_UPDATE
+    min_discard: int
+    max_discard: int
+    record_periods: int
+    n_output: int
+    output_interval: float  # 1 / output rate [s]
+    tolerance: float  # relative tolerance of the steady-state criterion
+
+
+class _Samples(NamedTuple):
+    """The state at each output instant, written by :func:`_run`, read by :func:`_evaluate`."""
+
+    displacement: NDArray[np.float64]  # (n, 6), cubic Hermite in the step
+    velocity: NDArray[np.float64]  # (n, 6)
+    mesh_position: NDArray[np.float64]  # (n,), u [m]
+    pairs_in_contact: NDArray[np.int64]  # (n,)
+    secant_stiffness_sum: NDArray[np.float64]  # (n,), lagged sum_j k_j; < 0: table coupling
+
+
+class _StepRecord(NamedTuple):
+    """Step-grid records of the run, written by :func:`_run`."""
+
+    discard_rms: NDArray[np.float64]  # (max(max_discard, 1), 2)
+    state_record_start: NDArray[np.float64]  # (12,)
+    state_end: NDArray[np.float64]  # (12,)
+
+
+class _RunStatus(NamedTuple):
+    """What :func:`_run` returns."""
+
+    status: int  # _OK or _NON_FINITE
+    periods_discarded: int
+    steady_state_reached: bool
+    contact_loss_steps: int
+    beyond_table_steps: int
+    failed_period: int  # -1 on success
+
+
+class _Evaluation(NamedTuple):
+    """The equations of motion at the output instants, written by :func:`_evaluate`."""
+
+    acceleration: NDArray[np.float64]  # (n, 6)
+    mesh_force: NDArray[np.float64]
+    transmission_error: NDArray[np.float64]
+    mesh_stiffness: NDArray[np.float64]  # tangent
+    mesh_stiffness_secant: NDArray[np.float64]
+    contact_lost: NDArray[np.bool_]
+
+
+def _evaluation(n: int) -> _Evaluation:
+    return _Evaluation(
+        np.zeros((n, 6)), np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n),
+        np.zeros(n, dtype=np.bool_),
+    )
+
+
 # --------------------------------------------------------------------------------------
 # compiled kernels
 # --------------------------------------------------------------------------------------
@@ -221,6 +317,13 @@ _JIT = {"cache": True, "error_model": "numpy", "fastmath": {"contract"}}
 @numba.njit(inline="always", **_JIT)
 def _tuple6(a):
     return (a[0], a[1], a[2], a[3], a[4], a[5])
+
+
+@numba.njit(inline="always", **_JIT)
+def _diagonals(model):
+    """diag(M)^-1, diag(K_b), diag(C_b), b and T of :class:`ModelArrays` as 6-tuples."""
+    return (_tuple6(model.inverse_mass), _tuple6(model.bearing_stiffness),
+            _tuple6(model.bearing_damping), _tuple6(model.coupling), _tuple6(model.load))
 
 
 @numba.njit(inline="always", **_JIT)
@@ -246,6 +349,45 @@ def _accelerations(x, v, f, minv, kb, cb, b, load):
             (load[3] - cb[3] * v[3] - kb[3] * x[3] - b[3] * f) * minv[3],
             (load[4] - cb[4] * v[4] - kb[4] * x[4] - b[4] * f) * minv[4],
             (load[5] - cb[5] * v[5] - kb[5] * x[5] - b[5] * f) * minv[5])
+
+
+@numba.njit(inline="always", **_JIT)
+def dynamic_mesh_force(elastic_force, deflection, deflection_rate, mesh_damping):
+    """Dynamic mesh force of paper Eq. 15 with contact loss: F = k lambda + c lambdad >= 0.
+
+    Parameters
+    ----------
+    elastic_force : float
+        Sum of the elastic pair forces of the pairs in contact [N], the k lambda of Eq. 15
+        (table coupling: sum_j F_j(s_j, lambda); update coupling: sum_j k_j lambda). Read
+        only when ``deflection`` > 0.
+    deflection : float
+        Mesh deflection lambda along the line of action (paper Eq. 16) [m].
+    deflection_rate : float
+        d lambda / dt [m/s].
+    mesh_damping : float
+        c_m [N s/m].
+
+    Returns
+    -------
+    float
+        F_mesh = max(elastic_force + c_m lambdad, 0) if lambda > 0, else 0 [N].
+
+    Notes
+    -----
+    Contact loss (sheet Section 4.2): at lambda <= 0 the teeth are apart and carry no force,
+    damping included; while they touch, the damper may unload them but never pull them
+    together (a tooth pair carries no tension). A NaN state gives 0 at a NaN lambda and a
+    NaN force otherwise (the clip is a comparison, which keeps a NaN; max() might not).
+    Compiled inline into the kernels; :class:`ReferenceRightHandSide` calls the same source
+    as plain Python (``dynamic_mesh_force.py_func``).
+    """
+    force = 0.0
+    if deflection > 0.0:
+        force = elastic_force + mesh_damping * deflection_rate
+        if force < 0.0:
+            force = 0.0
+    return force
 
 
 @numba.njit(inline="always", **_JIT)
@@ -286,18 +428,23 @@ def _search(grid, x):
 
 
 @numba.njit(**_JIT)
-def _secant_sum(u, n_pairs, fprev, scal, spos, sfor, ssec):
+def _secant_sum(u, n_pairs, fprev, model, lookup):
     """Sum over the pairs in contact of k_sec(s_j(u), F_j) (update coupling; off the hot path)."""
+    spos = model.secant_position
+    sfor = model.secant_force
+    ssec = model.secant_stiffness
     k = 0.0
     for j in range(n_pairs):
-        s = scal[0] + u + j * scal[1]
-        if scal[7] > 0.5:
-            i, a = _uniform_cell((s - spos[0]) * scal[8], spos.shape[0])
+        s = model.s_A + u + j * model.base_pitch
+        if lookup.secant_position_uniform:
+            i, a = _uniform_cell((s - spos[0]) * lookup.secant_position_inverse_step,
+                                 spos.shape[0])
         else:
             i, a = _search(spos, s)
         a = min(max(a, 0.0), 1.0)
-        if scal[9] > 0.5:
-            jf, bf = _uniform_cell((fprev[j] - sfor[0]) * scal[10], sfor.shape[0])
+        if lookup.secant_force_uniform:
+            jf, bf = _uniform_cell((fprev[j] - sfor[0]) * lookup.secant_force_inverse_step,
+                                   sfor.shape[0])
         else:
             jf, bf = _search(sfor, fprev[j])
         bf = min(max(bf, 0.0), 1.0)
@@ -308,55 +455,62 @@ def _secant_sum(u, n_pairs, fprev, scal, spos, sfor, ssec):
 
 
 @numba.njit(**_JIT)
-def _run(y0, force_prev0, mode, dyn, scal, tpos, tdef, tforce, spos, sfor, ssec, grid_f, grid_i,
-         out_x, out_v, out_u, out_pairs, out_kupd, discard_rms, y_record, y_end):
-    """Integrate discard + record mesh periods; fill the output arrays in place.
+def _run(y0, force_prev0, model, lookup, grid, plan, samples, record):
+    """Integrate discard + record mesh periods; fill ``samples`` and ``record`` in place.
 
-    dyn rows: inverse mass, bearing stiffness, bearing damping, coupling b, load T.
-    scal: s_A, p_b, c_m, then (uniform flag, 1/step) of tpos, tdef, spos, sfor.
-    grid_f: T_m, t_exit, v, output interval, tolerance. grid_i: candidates, n1, n2, min and
-    max discard, record periods, n_out.
+    Parameters: the initial state (12,) and lagged pair forces (candidates,), then
+    :class:`ModelArrays`, :class:`_TableLookup`, :class:`StepGrid`, :class:`_RunPlan`,
+    :class:`_Samples` and :class:`_StepRecord`.
 
     At each output instant the state is interpolated by cubic Hermite from the values and
-    derivatives at both ends of its step (out_x, out_v), with the mesh position (out_u), the
-    pairs in contact (out_pairs) and, for the update coupling, the lagged secant stiffness
-    sum (out_kupd); :func:`_evaluate` then applies the equations of motion.
+    derivatives at both ends of its step (displacement, velocity), with the mesh position,
+    the pairs in contact and, for the update coupling, the lagged secant stiffness sum;
+    :func:`_evaluate` then applies the equations of motion.
 
-    Returns (status, periods discarded, steady flag, contact-loss steps, beyond-table
-    steps, failed period).
+    Returns a :class:`_RunStatus`.
     """
-    t_m = grid_f[0]
-    t_exit = grid_f[1]
-    v_mesh = grid_f[2]
-    out_dt = grid_f[3]
-    tol = grid_f[4]
-    n_cand = grid_i[0]
-    n1 = grid_i[1]
-    n2 = grid_i[2]
-    min_discard = grid_i[3]
-    max_discard = grid_i[4]
-    n_record = grid_i[5]
-    n_out = grid_i[6]
+    t_m = grid.mesh_period
+    t_exit = grid.exit_time
+    v_mesh = grid.mesh_speed
+    out_dt = plan.output_interval
+    tol = plan.tolerance
+    n_cand = grid.candidates
+    n1 = grid.steps_first
+    n2 = grid.steps_second
+    min_discard = plan.min_discard
+    max_discard = plan.max_discard
+    n_record = plan.record_periods
+    n_out = plan.n_output
     dt1 = t_exit / n1 if n1 > 0 else 0.0
     dt2 = (t_m - t_exit) / n2
-    update = mode == 1
+    update = plan.update
 
-    minv = _tuple6(dyn[0])
-    kb = _tuple6(dyn[1])
-    cb = _tuple6(dyn[2])
-    b = _tuple6(dyn[3])
-    load = _tuple6(dyn[4])
-    s_a = scal[0]
-    p_b = scal[1]
-    c_m = scal[2]
-    t_pos_uniform = scal[3] > 0.5
-    t_pos_inv = scal[4]
-    t_def_uniform = scal[5] > 0.5
-    t_def_inv = scal[6]
-    s_pos_uniform = scal[7] > 0.5
-    s_pos_inv = scal[8]
-    s_for_uniform = scal[9] > 0.5
-    s_for_inv = scal[10]
+    out_x = samples.displacement
+    out_v = samples.velocity
+    out_u = samples.mesh_position
+    out_pairs = samples.pairs_in_contact
+    out_kupd = samples.secant_stiffness_sum
+    discard_rms = record.discard_rms
+    y_record = record.state_record_start
+    y_end = record.state_end
+    tpos = model.table_position
+    tdef = model.table_deflection
+    tforce = model.table_force
+    spos = model.secant_position
+    sfor = model.secant_force
+    ssec = model.secant_stiffness
+    minv, kb, cb, b, load = _diagonals(model)
+    s_a = model.s_A
+    p_b = model.base_pitch
+    c_m = model.mesh_damping
+    t_pos_uniform = lookup.position_uniform
+    t_pos_inv = lookup.position_inverse_step
+    t_def_uniform = lookup.deflection_uniform
+    t_def_inv = lookup.deflection_inverse_step
+    s_pos_uniform = lookup.secant_position_uniform
+    s_pos_inv = lookup.secant_position_inverse_step
+    s_for_uniform = lookup.secant_force_uniform
+    s_for_inv = lookup.secant_force_inverse_step
     n_tpos = tpos.shape[0]
     n_tdef = tdef.shape[0]
     n_spos = spos.shape[0]
@@ -466,7 +620,7 @@ def _run(y0, force_prev0, mode, dyn, scal, tpos, tdef, tforce, spos, sfor, ssec,
                             cell_a[j] = min(max(ap, 0.0), 1.0)
                     lam = _dot(b, xs)
                     lamd = _dot(b, vs)
-                    f = 0.0
+                    f_el = 0.0
                     k_upd = 0.0
                     if update:
                         for j in range(n_pairs):
@@ -496,7 +650,6 @@ def _run(y0, force_prev0, mode, dyn, scal, tpos, tdef, tforce, spos, sfor, ssec,
                                 jd, bd = _uniform_cell(lam * t_def_inv, n_tdef)
                             else:
                                 jd, bd = _search(tdef, lam)
-                            f_el = 0.0
                             for j in range(n_pairs):
                                 ip = cell_i[j]
                                 ap = cell_a[j]
@@ -504,9 +657,7 @@ def _run(y0, force_prev0, mode, dyn, scal, tpos, tdef, tforce, spos, sfor, ssec,
                                 f1 = tforce[ip + 1, jd] + bd * (tforce[ip + 1, jd + 1]
                                                                 - tforce[ip + 1, jd])
                                 f_el += f0 + ap * (f1 - f0)
-                        f = f_el + c_m * lamd
-                        if f < 0.0:  # keeps a NaN (max() might not)
-                            f = 0.0
+                    f = dynamic_mesh_force(f_el, lam, lamd, c_m)
                     acc = _accelerations(xs, vs, f, minv, kb, cb, b, load)
                     if st == 0:
                         a1 = acc
@@ -549,8 +700,8 @@ def _run(y0, force_prev0, mode, dyn, scal, tpos, tdef, tforce, spos, sfor, ssec,
                         out_u[io] = v_mesh * tau_out
                         out_pairs[io] = n_pairs
                         if update:
-                            out_kupd[io] = _secant_sum(v_mesh * tau_out, n_pairs, fprev, scal,
-                                                       spos, sfor, ssec)
+                            out_kupd[io] = _secant_sum(v_mesh * tau_out, n_pairs, fprev, model,
+                                                       lookup)
                         else:
                             out_kupd[io] = -1.0
                         io += 1
@@ -569,7 +720,7 @@ def _run(y0, force_prev0, mode, dyn, scal, tpos, tdef, tforce, spos, sfor, ssec,
             if not (np.isfinite(x[i]) and np.isfinite(v[i])):
                 finite = False
         if not finite:
-            return _NON_FINITE, discarded, 0, loss_steps, beyond_steps, period
+            return _RunStatus(_NON_FINITE, discarded, False, loss_steps, beyond_steps, period)
         period += 1
         if recording:
             recorded += 1
@@ -599,26 +750,30 @@ def _run(y0, force_prev0, mode, dyn, scal, tpos, tdef, tforce, spos, sfor, ssec,
     for i in range(6):
         y_end[i] = x[i]
         y_end[6 + i] = v[i]
-    steady = 1 if converged_runs >= 2 else 0
-    return _OK, discarded, steady, loss_steps, beyond_steps, -1
+    return _RunStatus(_OK, discarded, converged_runs >= 2, loss_steps, beyond_steps, -1)
 
 
 @numba.njit(**_JIT)
-def _evaluate(out_x, out_v, out_u, out_pairs, out_kupd, dyn, scal, tpos, tdef, tforce, ttan,
-              out_acc, out_force, out_lam, out_ktan, out_ksec, out_lost):
-    """Equations of motion at given states: Xdd, F_mesh, lambda, k_tangent, k_secant.
+def _evaluate(samples, model, lookup, out):
+    """Equations of motion at the sampled states: Xdd, F_mesh, lambda, k_tangent, k_secant.
 
-    out_kupd < 0 selects the table coupling; otherwise it is the summed lagged secant
-    stiffness (update coupling) and the elastic mesh force is out_kupd * lambda.
+    ``samples`` (:class:`_Samples`) in, ``out`` (:class:`_Evaluation`) filled in place. A
+    secant stiffness sum < 0 selects the table coupling; otherwise it is the summed lagged
+    secant stiffness (update coupling) and the elastic mesh force is that sum times lambda.
     """
-    minv = _tuple6(dyn[0])
-    kb = _tuple6(dyn[1])
-    cb = _tuple6(dyn[2])
-    b = _tuple6(dyn[3])
-    load = _tuple6(dyn[4])
-    s_a = scal[0]
-    p_b = scal[1]
-    c_m = scal[2]
+    out_x = samples.displacement
+    out_v = samples.velocity
+    out_u = samples.mesh_position
+    out_pairs = samples.pairs_in_contact
+    out_kupd = samples.secant_stiffness_sum
+    tpos = model.table_position
+    tdef = model.table_deflection
+    tforce = model.table_force
+    ttan = model.table_tangent
+    minv, kb, cb, b, load = _diagonals(model)
+    s_a = model.s_A
+    p_b = model.base_pitch
+    c_m = model.mesh_damping
     n_tpos = tpos.shape[0]
     n_tdef = tdef.shape[0]
     for io in range(out_x.shape[0]):
@@ -628,20 +783,19 @@ def _evaluate(out_x, out_v, out_u, out_pairs, out_kupd, dyn, scal, tpos, tdef, t
         n_pairs = out_pairs[io]
         lam = _dot(b, x)
         lamd = _dot(b, v)
-        f = 0.0
+        f_el = 0.0
         ktan = 0.0
         ksec = 0.0
         if lam > 0.0:
-            if scal[5] > 0.5:
-                jd, bd = _uniform_cell(lam * scal[6], n_tdef)
+            if lookup.deflection_uniform:
+                jd, bd = _uniform_cell(lam * lookup.deflection_inverse_step, n_tdef)
             else:
                 jd, bd = _search(tdef, lam)
             bt = min(bd, 1.0)  # tangent: held at the last node above the table
-            f_el = 0.0
             for j in range(n_pairs):
                 sj = s_a + u + j * p_b
-                if scal[3] > 0.5:
-                    ip, ap = _uniform_cell((sj - tpos[0]) * scal[4], n_tpos)
+                if lookup.position_uniform:
+                    ip, ap = _uniform_cell((sj - tpos[0]) * lookup.position_inverse_step, n_tpos)
                 else:
                     ip, ap = _search(tpos, sj)
                 ap = min(max(ap, 0.0), 1.0)
@@ -654,38 +808,20 @@ def _evaluate(out_x, out_v, out_u, out_pairs, out_kupd, dyn, scal, tpos, tdef, t
             if out_kupd[io] >= 0.0:
                 f_el = out_kupd[io] * lam
             ksec = f_el / lam
-            f = f_el + c_m * lamd
-            if f < 0.0:  # keeps a NaN (max() might not)
-                f = 0.0
+        f = dynamic_mesh_force(f_el, lam, lamd, c_m)
         acc = _accelerations(x, v, f, minv, kb, cb, b, load)
         for i in range(6):
-            out_acc[io, i] = acc[i]
-        out_force[io] = f
-        out_lam[io] = lam
-        out_ktan[io] = ktan
-        out_ksec[io] = ksec
-        out_lost[io] = f <= 0.0
+            out.acceleration[io, i] = acc[i]
+        out.mesh_force[io] = f
+        out.transmission_error[io] = lam
+        out.mesh_stiffness[io] = ktan
+        out.mesh_stiffness_secant[io] = ksec
+        out.contact_lost[io] = f <= 0.0
 
 
 # --------------------------------------------------------------------------------------
 # Python wrappers
 # --------------------------------------------------------------------------------------
-
-
-def _packed(model: ModelArrays) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    dyn = np.ascontiguousarray(
-        np.vstack(
-            [model.inverse_mass, model.bearing_stiffness, model.bearing_damping, model.coupling,
-             model.load]
-        ),
-        dtype=np.float64,
-    )
-    scal = [model.s_A, model.base_pitch, model.mesh_damping]
-    for g in (model.table_position, model.table_deflection, model.secant_position,
-              model.secant_force):
-        uniform, inverse_step = _grid_info(g)
-        scal += [1.0 if uniform else 0.0, inverse_step]
-    return dyn, np.array(scal, dtype=np.float64)
 
 
 def compiled_rhs(
@@ -718,17 +854,19 @@ def compiled_rhs(
     mesh_force, transmission_error : float
         F_mesh [N] and lambda [m].
     """
-    dyn, scal = _packed(model)
     y = np.ascontiguousarray(state, dtype=np.float64).reshape(1, 12)
-    acc = np.zeros((1, 6))
-    scalars = [np.zeros(1) for _ in range(4)]
-    lost = np.zeros(1, dtype=np.bool_)
     k_upd = -1.0 if secant_stiffness_sum is None else float(secant_stiffness_sum)
-    _evaluate(np.ascontiguousarray(y[:, :6]), np.ascontiguousarray(y[:, 6:]),
-              np.array([float(mesh_position)]), np.array([int(n_pairs)], dtype=np.int64),
-              np.array([k_upd]), dyn, scal, model.table_position, model.table_deflection,
-              model.table_force, model.table_tangent, acc, *scalars, lost)
-    return np.concatenate([y[0, 6:], acc[0]]), float(scalars[0][0]), float(scalars[1][0])
+    samples = _Samples(
+        displacement=np.ascontiguousarray(y[:, :6]),
+        velocity=np.ascontiguousarray(y[:, 6:]),
+        mesh_position=np.array([float(mesh_position)]),
+        pairs_in_contact=np.array([int(n_pairs)], dtype=np.int64),
+        secant_stiffness_sum=np.array([k_upd]),
+    )
+    out = _evaluation(1)
+    _evaluate(samples, model, _table_lookup(model), out)
+    derivative = np.concatenate([y[0, 6:], out.acceleration[0]])
+    return derivative, float(out.mesh_force[0]), float(out.transmission_error[0])
 
 
 def integrate(
@@ -745,7 +883,7 @@ def integrate(
     n_output: int,
     tolerance: float,
 ) -> tuple[int, int, IntegrationResult]:
-    """Run the compiled RK4 integration (no validation; :func:`~roughgear.dynamics.simulate` validates).
+    """Run the compiled RK4 integration (no checks; :func:`~roughgear.dynamics.simulate` checks).
 
     Parameters
     ----------
@@ -779,65 +917,65 @@ def integrate(
     result : IntegrationResult
         Outputs.
     """
-    dyn, scal = _packed(model)
-    out_x = np.empty((n_output, 6))
-    out_v = np.empty((n_output, 6))
-    out_u = np.empty(n_output)
-    out_pairs = np.empty(n_output, dtype=np.int64)
-    out_kupd = np.empty(n_output)
-    discard_rms = np.zeros((max(max_discard, 1), 2))
-    y_record = np.zeros(12)
-    y_end = np.zeros(12)
-    grid_f = np.array(
-        [grid.mesh_period, grid.exit_time, grid.mesh_speed, 1.0 / output_rate, tolerance],
-        dtype=np.float64,
+    lookup = _table_lookup(model)
+    plan = _RunPlan(
+        update=int(coupling) == COUPLING_UPDATE,
+        min_discard=int(min_discard),
+        max_discard=int(max_discard),
+        record_periods=int(record_periods),
+        n_output=int(n_output),
+        output_interval=1.0 / output_rate,
+        tolerance=float(tolerance),
     )
-    grid_i = np.array(
-        [grid.candidates, grid.steps_first, grid.steps_second, min_discard, max_discard,
-         record_periods, n_output],
-        dtype=np.int64,
+    samples = _Samples(
+        displacement=np.empty((n_output, 6)),
+        velocity=np.empty((n_output, 6)),
+        mesh_position=np.empty(n_output),
+        pairs_in_contact=np.empty(n_output, dtype=np.int64),
+        secant_stiffness_sum=np.empty(n_output),
     )
-    status, discarded, steady, loss, beyond, failed = _run(
+    record = _StepRecord(
+        discard_rms=np.zeros((max(max_discard, 1), 2)),
+        state_record_start=np.zeros(12),
+        state_end=np.zeros(12),
+    )
+    run = _run(
         np.ascontiguousarray(initial_state, dtype=np.float64),
         np.ascontiguousarray(initial_pair_force, dtype=np.float64),
-        int(coupling), dyn, scal, model.table_position, model.table_deflection, model.table_force,
-        model.secant_position, model.secant_force, model.secant_stiffness, grid_f, grid_i,
-        out_x, out_v, out_u, out_pairs, out_kupd, discard_rms, y_record, y_end,
+        model, lookup, grid, plan, samples, record,
     )
-    out_acc = np.zeros((n_output, 6))
-    out_force = np.zeros(n_output)
-    out_lam = np.zeros(n_output)
-    out_ktan = np.zeros(n_output)
-    out_ksec = np.zeros(n_output)
-    out_lost = np.zeros(n_output, dtype=np.bool_)
-    if status == _OK:
-        _evaluate(out_x, out_v, out_u, out_pairs, out_kupd, dyn, scal, model.table_position,
-                  model.table_deflection, model.table_force, model.table_tangent, out_acc,
-                  out_force, out_lam, out_ktan, out_ksec, out_lost)
+    out = _evaluation(n_output)
+    if run.status == _OK:
+        _evaluate(samples, model, lookup, out)
+    discarded = int(run.periods_discarded)
     result = IntegrationResult(
-        acceleration=out_acc,
-        displacement=out_x,
-        velocity=out_v,
-        mesh_force=out_force,
-        transmission_error=out_lam,
-        mesh_stiffness=out_ktan,
-        mesh_stiffness_secant=out_ksec,
-        pairs_in_contact=out_pairs,
-        contact_lost=out_lost,
-        periods_discarded=int(discarded),
-        steady_state_reached=bool(steady),
-        contact_loss_steps=int(loss),
-        beyond_table_steps=int(beyond),
-        discard_rms=discard_rms[: int(discarded)].copy(),
-        state_record_start=y_record,
-        state_end=y_end,
+        acceleration=out.acceleration,
+        displacement=samples.displacement,
+        velocity=samples.velocity,
+        mesh_force=out.mesh_force,
+        transmission_error=out.transmission_error,
+        mesh_stiffness=out.mesh_stiffness,
+        mesh_stiffness_secant=out.mesh_stiffness_secant,
+        pairs_in_contact=samples.pairs_in_contact,
+        contact_lost=out.contact_lost,
+        periods_discarded=discarded,
+        steady_state_reached=bool(run.steady_state_reached),
+        contact_loss_steps=int(run.contact_loss_steps),
+        beyond_table_steps=int(run.beyond_table_steps),
+        discard_rms=record.discard_rms[:discarded].copy(),
+        state_record_start=record.state_record_start,
+        state_end=record.state_end,
     )
-    return int(status), int(failed), result
+    return int(run.status), int(run.failed_period), result
 
 
 # --------------------------------------------------------------------------------------
 # plain-Python reference (benchmark baseline and cross-check of the compiled kernel)
 # --------------------------------------------------------------------------------------
+
+
+# The same source as plain Python: the reference must not run compiled code.
+_dynamic_mesh_force_python = dynamic_mesh_force.py_func
 
 
 class ReferenceRightHandSide:
@@ -863,7 +1001,8 @@ class ReferenceRightHandSide:
         self._b = [float(v) for v in model.coupling]
         self._load = [float(v) for v in model.load]
         self._cm = float(model.mesh_damping)
-        self._s_a, self._s_e, self._p_b = float(model.s_A), float(model.s_E), float(model.base_pitch)
+        self._s_a, self._s_e = float(model.s_A), float(model.s_E)
+        self._p_b = float(model.base_pitch)
         self._pos = [float(v) for v in model.table_position]
         self._dfl = [float(v) for v in model.table_deflection]
         self._force = [[float(v) for v in row] for row in model.table_force]
@@ -883,23 +1022,22 @@ class ReferenceRightHandSide:
         return v0 + a * (v1 - v0)
 
     def mesh_force(self, t: float, y: NDArray[np.float64] | list[float]) -> float:
-        """Dynamic mesh force at time t [s] for state y [N]."""
+        """Dynamic mesh force at time t [s] for state y [N] (:func:`dynamic_mesh_force`)."""
         b = self._b
         lam = b[0] * y[0] + b[1] * y[1] + b[2] * y[2] + b[3] * y[3] + b[4] * y[4] + b[5] * y[5]
-        if lam <= 0.0:
-            return 0.0
         lamd = (b[0] * y[6] + b[1] * y[7] + b[2] * y[8] + b[3] * y[9] + b[4] * y[10]
                 + b[5] * y[11])
-        # mesh phase, snapped so that an instant within rounding of a period start counts as
-        # that start (the pair entering at A is in contact there, as in the compiled kernel)
-        phase = t / self._t_m
-        u = self._p_b * max(phase - math.floor(phase + 1e-9), 0.0)
-        f = self._cm * lamd
-        for j in range(self._n_cand):
-            s = self._s_a + u + j * self._p_b
-            if self._s_a <= s < self._s_e:
-                f += self.pair_force(s, lam)
-        return max(f, 0.0)
+        elastic = 0.0
+        if lam > 0.0:
+            # mesh phase, snapped so that an instant within rounding of a period start counts
+            # as that start (the pair entering at A is in contact there, as in the kernel)
+            phase = t / self._t_m
+            u = self._p_b * max(phase - math.floor(phase + 1e-9), 0.0)
+            for j in range(self._n_cand):
+                s = self._s_a + u + j * self._p_b
+                if self._s_a <= s < self._s_e:
+                    elastic += self.pair_force(s, lam)
+        return _dynamic_mesh_force_python(elastic, lam, lamd, self._cm)
 
     def __call__(self, t: float, y: NDArray[np.float64]) -> list[float]:
         """State derivative (Xd, Xdd) at time t [s]."""

@@ -14,8 +14,10 @@ from roughgear.contact.traditional import (
     size_distribution,
     traditional_curve,
     traditional_t1,
-    traditional_t1_quadrature,
     traditional_t2,
+)
+from roughgear.contact.traditional_quadrature import (
+    traditional_t1_quadrature,
     traditional_t2_quadrature,
 )
 from roughgear.errors import ConfigError

@@ -28,7 +28,7 @@ from roughgear.dynamics import (
     total_energy,
 )
 from roughgear.dynamics import integrator as integ
-from roughgear.dynamics import model as dyn_model
+from roughgear.dynamics import simulation
 from roughgear.errors import NumericalError
 
 from .test_model import (
@@ -208,7 +208,7 @@ def test_outputs_finite_and_consistent(speed):
     assert r.mesh_force.mean() == pytest.approx(F0, rel=2e-3)
     # the accelerations obey the equations of motion at each sample (the evaluation is the
     # same compiled code as compiled_rhs)
-    arrays = dyn_model._model_arrays(sys_, r.mesh_damping)
+    arrays = simulation.model_arrays(sys_, r.mesh_damping)
     for i in (0, r.time.size // 3, r.time.size - 1):
         phase = r.time[i] * r.mesh_frequency
         u = (phase - math.floor(phase + 1e-9)) * GEOMETRY.base_pitch
@@ -235,7 +235,7 @@ def test_accelerations_match_the_derivative_of_the_velocity():
 
 def test_compiled_rhs_matches_the_python_reference():
     sys_ = system(hertz_table())
-    arrays = dyn_model._model_arrays(sys_, 3000.0)
+    arrays = simulation.model_arrays(sys_, 3000.0)
     t_m = 60.0 / (35 * 1000.0)
     ref = integ.ReferenceRightHandSide(arrays, t_m)
     st = static_equilibrium(sys_).state
@@ -255,7 +255,7 @@ def test_simulation_matches_an_independent_scipy_integration():
     sys_ = system(hertz_table())
     r = simulate(sys_, 2000.0, mesh_periods_discard=0, mesh_periods_record=3, output_rate=2e5,
                  step_rule=StepRule(steps_per_mesh_period=800))
-    arrays = dyn_model._model_arrays(sys_, r.mesh_damping)
+    arrays = simulation.model_arrays(sys_, r.mesh_damping)
     t_m = 1.0 / r.mesh_frequency
     ref = integ.ReferenceRightHandSide(arrays, t_m)
     y0 = static_equilibrium(sys_).state
@@ -326,7 +326,7 @@ def test_steady_state_criterion():
 
 def test_steady_state_failure_is_logged(caplog):
     sys_ = system(hertz_table())
-    with caplog.at_level(logging.WARNING, logger="roughgear.dynamics.model"):
+    with caplog.at_level(logging.WARNING, logger="roughgear.dynamics.simulation"):
         simulate(sys_, 2000.0, mesh_periods_discard=(1, 2), mesh_periods_record=1)
     assert any("steady-state" in rec.getMessage() for rec in caplog.records)
 
@@ -351,7 +351,7 @@ def test_unstable_step_raises_numerical_error(monkeypatch):
     # pretend the system had no high modes: the step becomes ~T_m / 11 = 160 us at 1000 rpm,
     # and the 9 kHz bearing modes have omega dt = 9 > 2.83, far outside RK4's stability
     # region (the mesh alone would not overflow: contact loss bounds its force)
-    monkeypatch.setattr(dyn_model, "natural_frequencies", lambda s, k=None: np.array([0.0, 1.0]))
+    monkeypatch.setattr(simulation, "natural_frequencies", lambda s, k=None: np.array([0.0, 1.0]))
     with pytest.raises(NumericalError, match="non-finite"):
         simulate(sys_, 1000.0, mesh_periods_discard=0, mesh_periods_record=200,
                  step_rule=StepRule(steps_per_mesh_period=10))

@@ -32,7 +32,7 @@ from roughgear.dynamics import (
     total_energy,
 )
 from roughgear.dynamics import integrator as integ
-from roughgear.dynamics import model as dyn_model
+from roughgear.dynamics.simulation import model_arrays
 from roughgear.errors import ConfigError
 from roughgear.gear.geometry import GearPair, gear_geometry
 
@@ -150,7 +150,7 @@ def test_static_deflection_constant_linear_stiffness_and_bearing_displacements()
     assert abs(v @ mx) < 1e-12 * np.linalg.norm(v) * np.linalg.norm(mx)
     # and it is an equilibrium of the compiled equations of motion: residual accelerations
     # are rounding-level against the acceleration each DOF would get from F alone
-    arrays = dyn_model._model_arrays(sys_, 0.0)
+    arrays = model_arrays(sys_, 0.0)
     deriv, force, _ = integ.compiled_rhs(arrays, st.state, 0.0, 2)
     assert force == pytest.approx(f0, rel=1e-12)
     scale = f0 * np.abs(sys_.coupling_vector) / sys_.mass_vector
@@ -216,7 +216,7 @@ def test_mesh_potential_is_the_integral_of_the_force():
     energy = mesh_potential_energy(table, s, lam)
     assert energy[0] == 0.0 and energy[1] == 0.0
     h = 1e-11  # dU/d lambda = F (piecewise quadratic U: the central difference is exact)
-    arrays = dyn_model._model_arrays(system(table), 0.0)
+    arrays = model_arrays(system(table), 0.0)
     for si, li in zip(s[2:], lam[2:]):
         force = integ.ReferenceRightHandSide(arrays, 1.0).pair_force(si, li)
         du = (mesh_potential_energy(table, si, li + h) - mesh_potential_energy(table, si, li - h))
