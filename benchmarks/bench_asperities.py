@@ -21,7 +21,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _timing import best_time, report  # noqa: E402
 
 from roughgear.asperity import asperity_scales, build_catalogue  # noqa: E402
-from roughgear.stages.surfaces import surface_height  # noqa: E402
+from roughgear.surface import surface_height  # noqa: E402
 from roughgear.surface import SurfaceSpec  # noqa: E402
 
 NEIGHBOURS = ((-1, -1), (-1, 0), (-1, 1), (0, -1), (0, 1), (1, -1), (1, 0), (1, 1))

@@ -51,7 +51,7 @@ from _timing import best_time, report  # noqa: E402
 
 from roughgear.contact.bem import bem_contact_curve  # noqa: E402
 from roughgear.contact.laws import Material  # noqa: E402
-from roughgear.stages.surfaces import surface_height  # noqa: E402
+from roughgear.surface import surface_height  # noqa: E402
 from roughgear.surface import SurfaceSpec  # noqa: E402
 
 MATERIAL = Material.from_bodies(210e9, 0.3, 210e9, 0.3, 0.994e9)

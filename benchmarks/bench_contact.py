@@ -22,7 +22,7 @@ from _timing import best_time, report  # noqa: E402
 from roughgear.asperity import build_catalogue  # noqa: E402
 from roughgear.contact.laws import Material  # noqa: E402
 from roughgear.contact.proposed import approach_levels, proposed_curve  # noqa: E402
-from roughgear.stages.surfaces import surface_height  # noqa: E402
+from roughgear.surface import surface_height  # noqa: E402
 from roughgear.surface import SurfaceSpec  # noqa: E402
 
 MATERIAL = Material.from_bodies(210e9, 0.3, 210e9, 0.3, 0.994e9)

@@ -9,7 +9,12 @@ asperities and force-dependent mesh stiffness), one module per pipeline stage:
 - :mod:`roughgear.gear`: spur-gear geometry, tooth stiffness (potential energy) and ISO 6336;
 - :mod:`roughgear.mesh`: force-dependent pair and mesh stiffness (Eqs. 11-12);
 - :mod:`roughgear.dynamics`: the 6-DOF gear model and its compiled integrator (Eqs. 13-16);
-- :mod:`roughgear.stages`: one job function per pipeline stage (config slices in, datasets out);
+- :mod:`roughgear.chain`: the whole chain in one process (surface to dynamics metrics), for
+  the sensitivity maps and the global sensitivity analysis;
+- :mod:`roughgear.stages`: one codec per pipeline stage (a config slice in, one call into the
+  science, a self-describing dataset out, and its inverse reader);
+- :mod:`roughgear.slices`: the config slice of every workflow rule; :mod:`roughgear.sources`:
+  the package sources each workflow script imports (the rules' code inputs);
 - :mod:`roughgear.database` and :mod:`roughgear.results`: the SQLite result database and its
   query helpers; :mod:`roughgear.config`, :mod:`roughgear.io`, :mod:`roughgear.plotting`.
 

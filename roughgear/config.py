@@ -81,7 +81,16 @@ def _load_yaml(handle: Any) -> Any:
 
 
 def load_schema(path: str | Path = DEFAULT_SCHEMA) -> dict[str, Any]:
-    """Read the JSON schema (YAML) from ``path``."""
+    """Read the JSON schema (YAML) from ``path`` (a fresh copy; parsed once per file state)."""
+    resolved = Path(path).resolve()
+    stat = resolved.stat()
+    return copy.deepcopy(_parsed_schema(str(resolved), stat.st_mtime_ns, stat.st_size))
+
+
+@functools.lru_cache(maxsize=8)
+def _parsed_schema(path: str, mtime_ns: int, size: int) -> dict[str, Any]:
+    # keyed on the file's state, so an edited schema is read again; the pure-Python YAML
+    # parser takes about 0.1-0.4 s for the schema, which every validation would repeat
     with open(path, encoding="utf-8") as handle:
         return _load_yaml(handle)
 
@@ -551,16 +560,7 @@ def gear_pair(config: Mapping[str, Any]):
     """The :class:`roughgear.gear.geometry.GearPair` of the config's ``gear`` section."""
     from roughgear.gear.geometry import GearPair
 
-    gear = config["gear"]
-    return GearPair(
-        teeth_driving=int(gear["teeth_driving"]), teeth_driven=int(gear["teeth_driven"]),
-        module=float(gear["module"]), pressure_angle=math.radians(float(gear["pressure_angle_deg"])),
-        shift_driving=float(gear["shift_driving"]), shift_driven=float(gear["shift_driven"]),
-        face_width=float(gear["face_width"]), addendum_coefficient=float(gear["addendum_coefficient"]),
-        tip_clearance_coefficient=float(gear["tip_clearance_coefficient"]),
-        cutter_tip_radius_coefficient=gear["cutter_tip_radius_coefficient"],
-        tip_shortening=bool(gear["tip_shortening"]), centre_distance=gear["centre_distance"],
-    )
+    return GearPair.from_section(config["gear"])
 
 
 def _feasible_gear(config: Mapping[str, Any]):
@@ -589,3 +589,33 @@ def map_surface_parameters(config: Mapping[str, Any]) -> dict[str, Any]:
     defaults = config["surface_defaults"]
     own = config["maps"]["surface"]
     return {key: own.get(key, defaults[key]) for key in _SURFACE_KEYS}
+
+
+def workflow_config(config: Mapping[str, Any], *, configfile_given: bool,
+                    default_configfile: str | Path, schema_path: str | Path) -> dict[str, Any]:
+    """The config a workflow run uses, validated with every check made before any job.
+
+    What ``workflow/rules/common.smk`` runs at the top of every ``snakemake`` call (and the
+    refusal tests call): a config file given with ``--configfile`` replaces the default
+    config whole, ``--config`` overrides merge into it; then the schema and cross-key
+    checks (:func:`validate_config`), then the data files named in the config (measured
+    stiffness of the specimens, measured vibration records).
+
+    Raises
+    ------
+    ConfigError
+        For a config value out of range, naming the key, the value and what is allowed.
+    DataError
+        For a data file that cannot be used.
+    """
+    from roughgear.io import read_measured_stiffness
+    from roughgear.vibration import check_measured_vibration
+
+    raw = dict(config) if configfile_given else merge_overrides(read_config_file(default_configfile),
+                                                                config)
+    checked = validate_config(raw, load_schema(schema_path))
+    for case in checked["specimens"]["cases"].values():
+        if case.get("measured_stiffness"):
+            read_measured_stiffness(case["measured_stiffness"])
+    check_measured_vibration(checked)
+    return checked

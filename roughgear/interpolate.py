@@ -1,11 +1,11 @@
-"""Small interpolation helpers shared by the mesh and dynamics stages."""
+"""Small interpolation helpers shared by the contact, mesh and dynamics stages."""
 
 from __future__ import annotations
 
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["interp_rows", "loglog_points"]
+__all__ = ["interp_rows", "loglog_points", "interpolate_loglog"]
 
 
 def interp_rows(grid: NDArray[np.float64], rows: NDArray[np.float64],
@@ -41,3 +41,15 @@ def loglog_points(x: NDArray[np.float64], y: NDArray[np.float64]) -> tuple[NDArr
     order = np.argsort(x[ok])
     log_x, unique = np.unique(np.log(x[ok][order]), return_index=True)
     return log_x, np.log(y[ok][order])[unique]
+
+
+def interpolate_loglog(x: np.ndarray, y: np.ndarray, x_new: np.ndarray) -> np.ndarray:
+    """Interpolate y(x) linearly in log-log at ``x_new``; NaN outside the finite positive range."""
+    out = np.full(np.shape(x_new), np.nan)
+    lx, ly = loglog_points(x, y)
+    if lx.size < 2:
+        return out
+    lnew = np.log(np.asarray(x_new, dtype=np.float64))
+    inside = (lnew >= lx[0]) & (lnew <= lx[-1])
+    out[inside] = np.exp(np.interp(lnew[inside], lx, ly))
+    return out

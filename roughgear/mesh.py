@@ -25,13 +25,21 @@ then uniform and the tables are exact for any number of slices of equal width.
 
 from __future__ import annotations
 
+import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import NDArray
 
 from roughgear.gear.geometry import GearGeometry, curvature_radii, pair_positions
+from roughgear.gear.iso6336 import ISO6336Stiffness, iso6336_for_pair
+from roughgear.gear.tooth_stiffness import (
+    PairCompliance,
+    hertz_stiffness_linear,
+    pair_compliance,
+)
 from roughgear.interpolate import interp_rows, loglog_points
 
 __all__ = [
@@ -45,7 +53,17 @@ __all__ = [
     "MeshTable",
     "cycle_pair_positions",
     "mesh_table",
+    "CONTACT_MODELS",
+    "MeshOptions",
+    "PatchCurve",
+    "MeshTables",
+    "slice_count",
+    "mesh_tables",
 ]
+
+#: Contact models a mesh table can be built for: the two rough-surface curves of stage 3
+#: and the smooth Hertz line contact (reference gear 2.5), in this order.
+CONTACT_MODELS = ("proposed", "traditional", "hertz")
 
 
 @dataclass(frozen=True)
@@ -345,3 +363,261 @@ def mesh_table(geometry: GearGeometry, law: PairLaw, deflection_grid: NDArray[np
         contact_stiffness=contact_k, pair_force=pair_force,
         pairs_in_contact=contact.sum(axis=1).astype(np.int64),
     )
+
+
+def slice_count(face_width: float, sample_length: float, configured: int | None) -> int:
+    """Number of face-width slices: as configured, else one generated patch per slice.
+
+    The paper's Fig. 6 takes the contact area of each slice as the generated patch,
+    Delta_w x Delta_u = L x L; with ``slices: null`` the slice width is as close to L as
+    a whole number of slices allows.
+    """
+    return int(configured) if configured else max(1, round(face_width / sample_length))
+
+
+@dataclass(frozen=True)
+class MeshOptions:
+    """Grids and switches of the mesh tables (the config's ``mesh`` section, SI units).
+
+    Attributes
+    ----------
+    slices : int or None
+        Face-width slices; None: one generated patch per slice (:func:`slice_count`).
+    positions : int
+        Pair positions s over the contact path [s_A, s_E].
+    cycle_positions : int
+        Mesh-cycle positions u over [0, p_b).
+    forces : int
+        Log-spaced table forces from ``min_force`` to ``max_force``, N.
+    deflections : int
+        Nodes of the pair-force table's deflection grid (the load-sharing solve uses 8x).
+    min_force, max_force : float
+        Force range of the tables, N.
+    include_foundation : bool
+        Whether the fillet-foundation compliance (gear sheet 2.4) is in series.
+    lambda_c : mapping
+        The Eq. 11 surface contact coefficient: ``model`` ("unity" or "paper"),
+        ``alpha_driving``, ``alpha_driven``, ``half_width`` ("hertz" or "printed").
+    """
+
+    slices: int | None
+    positions: int
+    cycle_positions: int
+    forces: int
+    deflections: int
+    min_force: float
+    max_force: float
+    include_foundation: bool
+    lambda_c: Mapping[str, Any]
+
+    @classmethod
+    def from_parameters(cls, params: Mapping[str, Any]) -> MeshOptions:
+        """The options of the config's ``mesh`` section (any other key is ignored)."""
+        return cls(
+            slices=params["slices"], positions=int(params["positions"]),
+            cycle_positions=int(params["cycle_positions"]), forces=int(params["forces"]),
+            deflections=int(params["deflections"]), min_force=float(params["min_force"]),
+            max_force=float(params["max_force"]),
+            include_foundation=bool(params["include_foundation"]),
+            lambda_c=dict(params["lambda_c"]),
+        )
+
+
+@dataclass(frozen=True)
+class PatchCurve:
+    """A rough-surface contact curve of the generated patch (stage 3, paper Eq. 10 or 9).
+
+    Attributes
+    ----------
+    load : ndarray
+        Normal load on the nominal area, N.
+    stiffness : ndarray
+        Tangent normal contact stiffness, N/m; NaN where the model is undefined.
+    """
+
+    load: NDArray[np.float64]
+    stiffness: NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class MeshTables:
+    """Everything stage 4 tabulates for one surface realisation and gear pair.
+
+    Arrays over ``models`` are stacked on their first axis in the order of ``models``.
+
+    Attributes
+    ----------
+    models : tuple of str
+        Contact models tabulated (a subsequence of :data:`CONTACT_MODELS`).
+    geometry : GearGeometry
+    n_slices : int
+        Face-width slices (:func:`slice_count`).
+    slice_width : float
+        Face width / n_slices, m.
+    area_ratio : float
+        Slice nominal area (generated patch side along the profile x slice width) over the
+        nominal area of the stage-3 curve: k(F') = r K(F'/r) (parallel springs).
+    compliance : PairCompliance
+        Tooth and foundation compliance of one slice at every position, m/N.
+    linear_compliance : ndarray, shape (position,)
+        Structural compliance of one pair (all slices in parallel), m/N.
+    hertz_slice_stiffness : float
+        Smooth linear Hertz stiffness of one slice, N/m (gear sheet 2.5).
+    contact_laws : dict of str to ContactLaw
+        Slice contact law of every rough model on the law force grid.
+    pair_laws : dict of str to PairLaw
+        Pair force-deflection law of every model (Eq. 12).
+    contact_law_limits : dict of str to float
+        Pair force above which each rough model's law is extrapolated beyond its curve, N.
+    positions : ndarray
+        Pair positions s, m.
+    cycle : ndarray
+        Mesh-cycle positions u, m.
+    forces : ndarray
+        Table forces, N.
+    deflections : ndarray
+        Deflection grid of the pair-force table, m (0, then log-spaced).
+    solve_grid : ndarray
+        Deflection grid of the load-sharing solve, m (8x denser).
+    pair_force : ndarray, shape (model, position, deflection)
+        Pair force at each deflection, N.
+    pair_deflection, pair_tangent_stiffness, pair_contact_stiffness : ndarray,
+        shape (model, position, force): the pair law at the table forces (m, N/m, N/m).
+    mesh : dict of str to MeshTable
+        Load sharing and mesh stiffness of every model over (cycle position, force).
+    iso : ISO6336Stiffness
+        ISO 6336-1 Method B stiffness of the pair (the independent check).
+    """
+
+    models: tuple[str, ...]
+    geometry: GearGeometry
+    n_slices: int
+    slice_width: float
+    area_ratio: float
+    compliance: PairCompliance
+    linear_compliance: NDArray[np.float64]
+    hertz_slice_stiffness: float
+    contact_laws: dict[str, ContactLaw]
+    pair_laws: dict[str, PairLaw]
+    contact_law_limits: dict[str, float]
+    positions: NDArray[np.float64]
+    cycle: NDArray[np.float64]
+    forces: NDArray[np.float64]
+    deflections: NDArray[np.float64]
+    solve_grid: NDArray[np.float64]
+    pair_force: NDArray[np.float64]
+    pair_deflection: NDArray[np.float64]
+    pair_tangent_stiffness: NDArray[np.float64]
+    pair_contact_stiffness: NDArray[np.float64]
+    mesh: dict[str, MeshTable]
+    iso: ISO6336Stiffness
+
+
+def mesh_tables(geometry: GearGeometry, curves: Mapping[str, PatchCurve], *,
+                nominal_area: float, patch_area: float, youngs_modulus: float,
+                poisson_ratio: float, bore_radius_driving: float, bore_radius_driven: float,
+                options: MeshOptions, sample_length: float,
+                models: Sequence[str] = CONTACT_MODELS) -> MeshTables:
+    """Force-dependent pair and mesh stiffness tables of one surface (paper Eqs. 11-12).
+
+    Parameters
+    ----------
+    geometry : GearGeometry
+        The gear pair (:func:`roughgear.gear.geometry.gear_geometry`).
+    curves : mapping of str to PatchCurve
+        Stage-3 contact curve of every rough model in ``models``.
+    nominal_area : float
+        Nominal area the curves are scaled to, m^2.
+    patch_area : float
+        Area of the generated patch, m^2 (its side is the slice's extent along the profile).
+    youngs_modulus, poisson_ratio : float
+        Elastic constants of both gears, Pa and -.
+    bore_radius_driving, bore_radius_driven : float
+        Bore radii of the foundation compliance, m.
+    options : MeshOptions
+        Grids and switches.
+    sample_length : float
+        L of the surface, m (sets the default slice count).
+    models : sequence of str
+        Models to tabulate, a subset of :data:`CONTACT_MODELS` (taken in that order).
+
+    Returns
+    -------
+    MeshTables
+
+    Notes
+    -----
+    The slice's patch is the generated patch side N dx along the profile times the slice
+    width (paper Fig. 6). The laws are integrated on a force grid that starts six decades
+    below the tables' smallest force (:func:`pair_law`); the tables' deflections run from
+    0, then log-spaced from the deflection of the smallest table force, where linear
+    interpolation between nodes a few per cent apart is accurate for power-like laws.
+    """
+    e, nu = float(youngs_modulus), float(poisson_ratio)
+    face = float(geometry.pair.face_width)
+    n_slices = slice_count(face, sample_length, options.slices)
+    slice_width = face / n_slices
+    positions = np.linspace(geometry.s_A, geometry.s_E, options.positions)
+    compliance = pair_compliance(
+        geometry, positions, slice_width, youngs_modulus=e, poisson_ratio=nu,
+        bore_radius_driving=float(bore_radius_driving),
+        bore_radius_driven=float(bore_radius_driven),
+        include_foundation=options.include_foundation)
+    linear = compliance.total() / n_slices  # slices in parallel
+    f_min, f_max = options.min_force, options.max_force
+    forces = np.geomspace(f_min, f_max, options.forces)
+    law_force = np.concatenate([[0.0], np.geomspace(f_min * 1e-6, f_max, 4 * options.forces)])
+    slice_force = law_force / n_slices
+    area_ratio = slice_width * math.sqrt(float(patch_area)) / float(nominal_area)
+    lam = options.lambda_c
+    curvature = curvature_coefficient(
+        geometry, positions, slice_force, slice_width, e, nu, model=lam["model"],
+        alpha_driving=lam["alpha_driving"], alpha_driven=lam["alpha_driven"],
+        half_width=lam["half_width"])
+    chosen = tuple(m for m in CONTACT_MODELS if m in models)
+    contact_laws: dict[str, ContactLaw] = {}
+    pair_laws: dict[str, PairLaw] = {}
+    limits: dict[str, float] = {}
+    for model in (m for m in chosen if m != "hertz"):
+        curve = curves[model]
+        covered = np.where(np.isfinite(curve.stiffness), curve.load, np.nan)
+        limits[model] = n_slices * area_ratio * float(np.nanmax(covered))
+        contact_laws[model] = contact_law_from_curve(curve.load, curve.stiffness, area_ratio,
+                                                     slice_force)
+        pair_laws[model] = pair_law(positions, linear, contact_laws[model], n_slices, curvature)
+    hertz_slice = float(hertz_stiffness_linear(slice_width, e, nu))
+    if "hertz" in chosen:
+        pair_laws["hertz"] = pair_law(positions, linear, linear_contact_law(hertz_slice, slice_force),
+                                      n_slices)
+    max_deflection = max(float(law.deflection[:, -1].max()) for law in pair_laws.values())
+    min_deflection = min(float(np.min([np.interp(f_min, law.force, row) for row in law.deflection]))
+                         for law in pair_laws.values())
+    deflections = _deflection_grid(min_deflection, max_deflection, options.deflections)
+    solve_grid = _deflection_grid(min_deflection, max_deflection, 8 * options.deflections)
+    cycle = np.linspace(0.0, geometry.base_pitch, options.cycle_positions, endpoint=False)
+    laws = [pair_laws[m] for m in chosen]
+    return MeshTables(
+        models=chosen, geometry=geometry, n_slices=n_slices, slice_width=slice_width,
+        area_ratio=area_ratio, compliance=compliance, linear_compliance=linear,
+        hertz_slice_stiffness=hertz_slice, contact_laws=contact_laws, pair_laws=pair_laws,
+        contact_law_limits=limits, positions=positions, cycle=cycle, forces=forces,
+        deflections=deflections, solve_grid=solve_grid,
+        pair_force=np.stack([pair_force_table(law, deflections) for law in laws]),
+        pair_deflection=np.stack([_on_forces(law.force, law.deflection, forces) for law in laws]),
+        pair_tangent_stiffness=np.stack([_on_forces(law.force, law.tangent_stiffness, forces)
+                                         for law in laws]),
+        pair_contact_stiffness=np.stack([_on_forces(law.force, law.contact_stiffness, forces)
+                                         for law in laws]),
+        mesh={m: mesh_table(geometry, pair_laws[m], solve_grid, cycle, forces) for m in chosen},
+        iso=iso6336_for_pair(geometry),
+    )
+
+
+def _deflection_grid(smallest: float, largest: float, points: int) -> NDArray[np.float64]:
+    return np.concatenate([[0.0], np.geomspace(smallest, largest, points - 1)])
+
+
+def _on_forces(law_force: NDArray[np.float64], values: NDArray[np.float64],
+               forces: NDArray[np.float64]) -> NDArray[np.float64]:
+    return np.stack([np.interp(forces, law_force, row) for row in values])
+

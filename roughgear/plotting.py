@@ -98,7 +98,7 @@ def relative_error_figure(summaries: Mapping[str, xr.Dataset],
     so and shows instead the relative difference of the traditional model from the
     proposed one, so the panel is never empty and never invented.
     """
-    from roughgear.stages.contact import interpolate_loglog
+    from roughgear.interpolate import interpolate_loglog
 
     fig, axes = plt.subplots(1, len(summaries), figsize=(5.5 * len(summaries), 4.2), squeeze=False)
     for ax, (name, summary) in zip(axes[0], summaries.items()):

@@ -13,7 +13,7 @@ mesh stiffness and the RMS acceleration,
 Parameters are sampled uniformly between their bounds except the fractal roughness G3,
 which spans decades: it is sampled **log-uniformly**, i.e. the SALib problem variable is
 log10(G3 / 1 m), uniform between log10 of the bounds. Everything here is pure (no I/O);
-the model runs are :func:`roughgear.stages.sensitivity.evaluate_samples`.
+the model runs are :func:`roughgear.chain.evaluate_rows`.
 
 References
 ----------
@@ -34,6 +34,8 @@ from SALib.analyze import sobol as sobol_analyze
 from SALib.sample import morris as morris_sample
 from SALib.sample import sobol as sobol_sample
 
+from roughgear.variables import describe, variable
+
 __all__ = [
     "PARAMETERS",
     "OUTPUTS",
@@ -51,12 +53,14 @@ __all__ = [
 
 #: Parameter names (the order of the SALib problem and of the ``parameter`` dimension).
 PARAMETERS: tuple[str, ...] = ("torque", "speed", "fractal_dimension", "fractal_roughness")
-#: Units of each parameter's physical value (G3 is sampled as log10 of it in m).
-PARAMETER_UNITS: dict[str, str] = {"torque": "N m", "speed": "rpm", "fractal_dimension": "1",
-                                   "fractal_roughness": "m"}
-#: Model outputs (the ``output`` dimension) and their units.
+#: Units of each parameter's physical value (G3 is sampled as log10 of it in m), as the
+#: design file writes them (:mod:`roughgear.variables`).
+PARAMETER_UNITS: dict[str, str] = {name: variable("sensitivity_samples", name).units
+                                   for name in PARAMETERS}
+#: Model outputs (the ``output`` dimension) and their units, as the batch files write them.
 OUTPUTS: tuple[str, ...] = ("max_mesh_stiffness", "rms_acceleration")
-OUTPUT_UNITS: dict[str, str] = {"max_mesh_stiffness": "N m-1", "rms_acceleration": "m s-2"}
+OUTPUT_UNITS: dict[str, str] = {name: variable("sensitivity_batch", name).units
+                                for name in OUTPUTS}
 
 
 def problem_from_bounds(bounds: Mapping[str, Sequence[float]]) -> dict[str, Any]:
@@ -86,7 +90,8 @@ def problem_from_bounds(bounds: Mapping[str, Sequence[float]]) -> dict[str, Any]
     for key in keys:
         low, high = (float(v) for v in bounds[key])
         if not low < high:
-            raise ValueError(f"bounds {key} = {[low, high]}: lower bound must be below the upper bound")
+            raise ValueError(f"bounds {key} = {[low, high]}: lower bound must be below the upper "
+                             "bound")
         if key == "fractal_roughness":
             if low <= 0:
                 raise ValueError(f"bounds fractal_roughness = {[low, high]}: must be > 0 m")
@@ -135,7 +140,8 @@ def sobol_design(problem: Mapping[str, Any], base_samples: int, seed: int) -> np
                                           scramble=True, seed=int(seed)), dtype=np.float64)
 
 
-def morris_design(problem: Mapping[str, Any], trajectories: int, levels: int, seed: int) -> np.ndarray:
+def morris_design(problem: Mapping[str, Any], trajectories: int, levels: int,
+                  seed: int) -> np.ndarray:
     """Morris one-at-a-time trajectories (plain Morris 1991, no trajectory optimisation).
 
     Returns
@@ -148,7 +154,8 @@ def morris_design(problem: Mapping[str, Any], trajectories: int, levels: int, se
                                            seed=int(seed)), dtype=np.float64)
 
 
-def design_sizes(base_samples: int, trajectories: int, n_parameters: int = len(PARAMETERS)) -> tuple[int, int]:
+def design_sizes(base_samples: int, trajectories: int,
+                 n_parameters: int = len(PARAMETERS)) -> tuple[int, int]:
     """Rows of the Sobol (N (k + 2)) and the Morris (r (k + 1)) designs, known before sampling."""
     return int(base_samples) * (n_parameters + 2), int(trajectories) * (n_parameters + 1)
 
@@ -175,14 +182,17 @@ def sobol_indices(problem: Mapping[str, Any], outputs: np.ndarray, *, num_resamp
     dict
         ``S1``, ``S1_conf``, ``ST``, ``ST_conf`` (arrays over the parameters, units 1).
     """
-    result = sobol_analyze.analyze(dict(problem), np.asarray(outputs, dtype=np.float64), calc_second_order=False,
-                                   num_resamples=int(num_resamples), conf_level=float(conf_level),
-                                   print_to_console=False, seed=int(seed))
-    return {key: np.asarray(result[key], dtype=np.float64) for key in ("S1", "S1_conf", "ST", "ST_conf")}
+    result = sobol_analyze.analyze(dict(problem), np.asarray(outputs, dtype=np.float64),
+                                   calc_second_order=False, num_resamples=int(num_resamples),
+                                   conf_level=float(conf_level), print_to_console=False,
+                                   seed=int(seed))
+    return {key: np.asarray(result[key], dtype=np.float64)
+            for key in ("S1", "S1_conf", "ST", "ST_conf")}
 
 
-def morris_indices(problem: Mapping[str, Any], design: np.ndarray, outputs: np.ndarray, *, levels: int,
-                   num_resamples: int, conf_level: float, seed: int) -> dict[str, np.ndarray]:
+def morris_indices(problem: Mapping[str, Any], design: np.ndarray, outputs: np.ndarray, *,
+                   levels: int, num_resamples: int, conf_level: float,
+                   seed: int) -> dict[str, np.ndarray]:
     """Morris statistics of the elementary effects.
 
     Returns
@@ -193,12 +203,15 @@ def morris_indices(problem: Mapping[str, Any], design: np.ndarray, outputs: np.n
         hypercube, divided by Delta: the change over the whole range if linear).
     """
     result = morris_analyze.analyze(dict(problem), np.asarray(design, dtype=np.float64),
-                                    np.asarray(outputs, dtype=np.float64), num_resamples=int(num_resamples),
-                                    conf_level=float(conf_level), num_levels=int(levels), seed=int(seed))
-    return {key: np.asarray(result[key], dtype=np.float64) for key in ("mu", "mu_star", "sigma", "mu_star_conf")}
+                                    np.asarray(outputs, dtype=np.float64),
+                                    num_resamples=int(num_resamples), conf_level=float(conf_level),
+                                    num_levels=int(levels), seed=int(seed))
+    return {key: np.asarray(result[key], dtype=np.float64)
+            for key in ("mu", "mu_star", "sigma", "mu_star_conf")}
 
 
-def indices_dataset(sobol: Mapping[str, Mapping[str, np.ndarray]], morris: Mapping[str, Mapping[str, np.ndarray]],
+def indices_dataset(sobol: Mapping[str, Mapping[str, np.ndarray]],
+                    morris: Mapping[str, Mapping[str, np.ndarray]],
                     morris_scale: Mapping[str, float], *, conf_level: float) -> xr.Dataset:
     """Sobol and Morris indices of every output as one dataset over (output, parameter).
 
@@ -224,31 +237,22 @@ def indices_dataset(sobol: Mapping[str, Mapping[str, np.ndarray]], morris: Mappi
         ``morris_scale_<output>`` (0-d, the output's units).
     """
     outputs = list(sobol)
-    long_names = {
-        "S1": "first-order Sobol index", "S1_conf": "confidence half-width of S1 (bootstrap)",
-        "ST": "total-order Sobol index", "ST_conf": "confidence half-width of ST (bootstrap)",
-        "mu": "Morris mean elementary effect / output mean",
-        "mu_star": "Morris mean absolute elementary effect / output mean",
-        "sigma": "Morris standard deviation of the elementary effects / output mean",
-        "mu_star_conf": "confidence half-width of mu* (bootstrap) / output mean",
-    }
     data: dict[str, Any] = {}
     for key in ("S1", "S1_conf", "ST", "ST_conf"):
-        values = np.array([sobol[o][key] for o in outputs], dtype=np.float64)
-        data[key] = (("output", "parameter"), values, {"units": "1", "long_name": long_names[key]})
+        data[key] = (("output", "parameter"),
+                     np.array([sobol[o][key] for o in outputs], dtype=np.float64))
     for key in ("mu", "mu_star", "sigma", "mu_star_conf"):
-        values = np.array([np.asarray(morris[o][key], dtype=np.float64) / float(morris_scale[o]) for o in outputs])
-        data[f"morris_{key}"] = (("output", "parameter"), values, {"units": "1", "long_name": long_names[key]})
+        data[f"morris_{key}"] = (("output", "parameter"), np.array(
+            [np.asarray(morris[o][key], dtype=np.float64) / float(morris_scale[o])
+             for o in outputs]))
     for o in outputs:
-        data[f"morris_scale_{o}"] = ((), float(morris_scale[o]),
-                                     {"units": OUTPUT_UNITS[o], "long_name": f"mean {o.replace('_', ' ')} over the Morris design"})
-    ds = xr.Dataset(data, coords={
-        "output": ("output", outputs, {"units": "1", "long_name": "model output"}),
-        "parameter": ("parameter", list(PARAMETERS), {"units": "1", "long_name": "input parameter"}),
-        "parameter_units": ("parameter", [PARAMETER_UNITS[p] for p in PARAMETERS],
-                            {"units": "1", "long_name": "unit of the parameter's physical value"}),
-        "sampling": ("parameter", ["log10-uniform" if p == "fractal_roughness" else "uniform" for p in PARAMETERS],
-                     {"units": "1", "long_name": "sampling distribution between the bounds"}),
-    })
+        data[f"morris_scale_{o}"] = ((), float(morris_scale[o]))
+    sampling = ["log10-uniform" if p == "fractal_roughness" else "uniform" for p in PARAMETERS]
+    ds = describe(xr.Dataset(data, coords={
+        "output": ("output", outputs),
+        "parameter": ("parameter", list(PARAMETERS)),
+        "parameter_units": ("parameter", [PARAMETER_UNITS[p] for p in PARAMETERS]),
+        "sampling": ("parameter", sampling),
+    }), "sobol")
     ds.attrs.update(conf_level=float(conf_level))
     return ds

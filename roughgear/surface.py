@@ -26,7 +26,9 @@ rescales the heights by :math:`G_3^{D_3-2}`.
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -35,6 +37,9 @@ from roughgear.errors import ConfigError
 
 __all__ = [
     "SurfaceSpec",
+    "surface_rng",
+    "surface_height",
+    "realisation_ra",
     "frequency_index_max",
     "grid",
     "draw_phases",
@@ -103,6 +108,25 @@ class SurfaceSpec:
             if not (ok and np.isfinite(value)):
                 raise ConfigError(f"surface.{name} = {value!r}: must be {allowed}")
 
+    @classmethod
+    def from_parameters(cls, params: Mapping[str, Any]) -> SurfaceSpec:
+        """The spec of a resolved surface parameter mapping (``roughgear.config.surface_parameters``).
+
+        Keys ``fractal_dimension``, ``fractal_roughness`` (m), ``sample_length`` (m),
+        ``grid_points``, ``ridges``, ``gamma``, ``cutoff_length`` (m) and
+        ``cap_n_max_at_nyquist``; any other key is ignored.
+        """
+        return cls(
+            fractal_dimension=float(params["fractal_dimension"]),
+            fractal_roughness=float(params["fractal_roughness"]),
+            sample_length=float(params["sample_length"]),
+            grid_points=int(params["grid_points"]),
+            ridges=int(params["ridges"]),
+            gamma=float(params["gamma"]),
+            cutoff_length=float(params["cutoff_length"]),
+            cap_at_nyquist=bool(params["cap_n_max_at_nyquist"]),
+        )
+
     @property
     def spacing(self) -> float:
         """Grid spacing dx = dy = L / (N - 1) in m."""
@@ -157,6 +181,36 @@ def draw_phases(rng: np.random.Generator, ridges: int, n_max: int) -> NDArray[np
     Drawn in n-major order so that a larger n_max keeps every earlier phase.
     """
     return rng.uniform(0.0, 2.0 * np.pi, size=(n_max + 1, ridges))
+
+
+def surface_rng(base_seed: int, seed: int) -> np.random.Generator:
+    """Generator of realisation ``seed``: ``SeedSequence(base_seed, spawn_key=(seed,))``.
+
+    The phases depend on the seed only, not on the surface, so surfaces with the same seed
+    share their phases (common random numbers across grades, see the module docstring).
+    """
+    return np.random.default_rng(np.random.SeedSequence(base_seed, spawn_key=(seed,)))
+
+
+def surface_height(spec: SurfaceSpec, base_seed: int, seed: int) -> NDArray[np.float64]:
+    """Heights (m) of realisation ``seed`` of ``spec`` above their mean plane, shape (N, N).
+
+    Paper Eq. 1 with the phases of :func:`surface_rng` (:func:`draw_phases`), less the mean
+    (Algorithm 1, line 3).
+    """
+    phases = draw_phases(surface_rng(base_seed, seed), spec.ridges, spec.n_max)
+    z = weierstrass_mandelbrot(spec, phases)
+    return z - z.mean()
+
+
+def realisation_ra(spec: SurfaceSpec, base_seed: int, seeds: Iterable[int]) -> NDArray[np.float64]:
+    """Ra (m) of each realisation ``seeds`` of ``spec`` (:func:`surface_height`), in order.
+
+    The ensemble behind the paper's Table 2 check: one realisation's Ra scatters, the mean
+    over seeds is what the closed form of reference A.3 predicts.
+    """
+    return np.array([roughness_parameters(surface_height(spec, base_seed, seed))["Ra"]
+                     for seed in seeds])
 
 
 def _amplitude_prefactor(spec: SurfaceSpec) -> float:

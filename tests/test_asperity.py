@@ -12,7 +12,7 @@ from roughgear.asperity import (
     truncated_counts,
     truncated_radius,
 )
-from roughgear.stages.surfaces import surface_height
+from roughgear.surface import surface_height
 from roughgear.surface import SurfaceSpec
 
 PERIOD = 20  # nodes per bump cell

@@ -1,13 +1,25 @@
-"""Tests of roughgear.config: schema validation with one-line messages, defaults, slices."""
+"""Tests of roughgear.config: schema validation with one-line messages, defaults, slices,
+and the studies the workflow refuses before any job (the Snakefile's checks, in process)."""
 
 import copy
+import functools
+from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
-from roughgear.config import load_config, merge_overrides, surface_parameters, surface_seeds, validate_config
-from roughgear.errors import ConfigError
+from roughgear.config import (
+    load_config,
+    merge_overrides,
+    surface_parameters,
+    surface_seeds,
+    validate_config,
+    workflow_config,
+)
+from roughgear.errors import ConfigError, DataError
 
 ROOT = Path(__file__).resolve().parents[1]
 GOOD = {"surfaces": {"g": {"fractal_dimension": 2.5, "fractal_roughness": 1.0e-9}}}
@@ -158,3 +170,211 @@ def test_booleans_given_as_text_are_converted_where_the_schema_wants_one():
     config["bem"] = {"enabled": "yes"}
     with pytest.raises(ConfigError, match=r"config\.bem\.enabled = 'yes': must be one of"):
         validate_config(config)
+
+
+# --------------------------------------------------------------------------------------
+# Studies the workflow refuses before any job, checked in process
+# --------------------------------------------------------------------------------------
+#
+# Each case is a study (config/test with one mistake, and the data files it names) and the
+# one line the Snakefile must exit with. `snakefile_refusal` makes the calls the top of
+# workflow/rules/common.smk makes; three of the cases (END_TO_END in
+# tests/workflow/test_workflow.py) also run through `snakemake` itself, which checks the
+# rest: the exit status, the line on stderr and that no job wrote results/.
+
+TEST_CONFIG = ROOT / "config" / "test" / "config.yaml"
+SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
+
+
+def snakefile_refusal(study: dict, workdir: Path) -> str:
+    """The line ``snakemake --configfile study.yaml`` run in ``workdir`` exits with.
+
+    Writes ``study`` to ``workdir/study.yaml`` and reads it back with Snakemake's own
+    config-file reader (what ``--configfile`` hands the Snakefile), then validates it as
+    ``workflow/rules/common.smk`` does: a config file given replaces config/config.yaml,
+    so the study is the whole config; then the schema and cross-key checks, then the
+    measured stiffness files of the specimens and the measured vibration files. Data
+    files are found relative to the working directory, as in the workflow, so the caller
+    must ``chdir`` to ``workdir``. Fails the test if the study is accepted.
+    """
+    from snakemake.common.configfile import load_configfile
+
+    path = workdir / "study.yaml"
+    path.write_text(yaml.safe_dump(study))
+    raw_config = dict(load_configfile(str(path)))
+    try:
+        workflow_config(raw_config, configfile_given=True, default_configfile=ROOT / "config/config.yaml",
+                        schema_path=SCHEMA)
+    except ConfigError as error:
+        return f"roughgear config error: {error}"
+    except DataError as error:
+        return f"roughgear data error: {error}"
+    pytest.fail("the study was accepted")
+
+
+@dataclass(frozen=True)
+class Refusal:
+    """A study the workflow must refuse, and what its one line must say."""
+
+    id: str
+    build: Callable[[Path], dict]  # writes the data files into the folder, returns the study
+    starts_with: str
+    contains: str = ""
+
+    def matches(self, line: str) -> bool:
+        return line.startswith(self.starts_with) and self.contains in line
+
+
+@functools.cache
+def _validated_test_config() -> dict:
+    return load_config(TEST_CONFIG)
+
+
+def _test_defaults() -> dict:
+    """config/test validated, defaults filled (a copy: the cases edit it)."""
+    return copy.deepcopy(_validated_test_config())
+
+
+def _override(path: list, value) -> Callable[[Path], dict]:
+    """config/test with the key at ``path`` set to ``value``; a section the test profile
+    leaves at its defaults is first filled with them."""
+
+    def build(workdir: Path) -> dict:
+        study = yaml.safe_load(TEST_CONFIG.read_text())
+        defaults = _test_defaults()
+        node = study
+        for depth, part in enumerate(path[:-1]):
+            if part not in node:
+                source = defaults
+                for section in path[: depth + 1]:
+                    source = source[section]
+                node[part] = dict(source)
+            node = node[part]
+        node[path[-1]] = value
+        return study
+
+    return build
+
+
+def _bad_key(key: str, path: list, value) -> Refusal:
+    return Refusal(f"{key}={value!r}", _override(path, value), "roughgear config error: config." + key)
+
+
+def _measured_stiffness(content: str) -> Callable[[Path], dict]:
+    def build(workdir: Path) -> dict:
+        (workdir / "measured.csv").write_text(content)
+        study = yaml.safe_load(TEST_CONFIG.read_text())
+        study["specimens"]["cases"] = {"grinding": {"fractal_dimension_profile": 1.4058,
+                                                    "fractal_roughness_profile": 2.2826e-10,
+                                                    "measured_stiffness": "measured.csv"}}
+        return study
+
+    return build
+
+
+def _topography(content: bytes | None) -> Callable[[Path], dict]:
+    def build(workdir: Path) -> dict:
+        if content is not None:
+            (workdir / "data").mkdir()
+            (workdir / "data" / "scan.x3p").write_bytes(content)
+        study = yaml.safe_load(TEST_CONFIG.read_text())
+        study["surfaces"]["scan"] = {"topography": {"file": "data/scan.x3p"}, "grid_points": 128}
+        return study
+
+    return build
+
+
+def _vibration_record(header: str, corrupt: str | None) -> Callable[[Path], dict]:
+    """A valid record at 2000 rpm (op1 of config/test), cosines at k f_m over 20 whole
+    periods, with sample 11 corrupted: a NaN acceleration or a repeated time."""
+
+    def build(workdir: Path) -> dict:
+        from roughgear.gear.geometry import mesh_frequency
+
+        f_m = float(mesh_frequency(_validated_test_config()["gear"]["teeth_driving"], 2000.0))
+        time = np.arange(20 * 60) / (60 * f_m)
+        theta = 2 * np.pi * f_m * time
+        signal = 1.5 + sum(a * np.cos(k * theta + 0.5 * k) for k, a in enumerate([40.0, 25.0, 10.0, 5.0, 2.0], 1))
+        if corrupt == "nan":
+            signal[10] = np.nan
+        elif corrupt == "time":
+            time[10] = time[9]
+        lines = [header] + [f"{t!r},{a!r}" for t, a in zip(time.tolist(), signal.tolist())]
+        (workdir / "measured_vibration.csv").write_text("\n".join(lines) + "\n")
+        study = yaml.safe_load(TEST_CONFIG.read_text())
+        study.setdefault("validation", {})["measured_vibration"] = {"op1": "measured_vibration.csv"}
+        return study
+
+    return build
+
+
+def _vibration_at_unknown_point(workdir: Path) -> dict:
+    study = yaml.safe_load(TEST_CONFIG.read_text())
+    study.setdefault("validation", {})["measured_vibration"] = {"op42": "measured_vibration.csv"}
+    return study
+
+
+REFUSALS = [
+    # schema: ranges, types, unknown keys, enumerations, sizes
+    _bad_key("surfaces.grade5.fractal_dimension", ["surfaces", "grade5", "fractal_dimension"], 3.2),
+    _bad_key("surfaces.grade6.fractal_roughness", ["surfaces", "grade6", "fractal_roughness"], -1.0e-9),
+    _bad_key("surface_defaults.grid_points", ["surface_defaults", "grid_points"], 5),
+    _bad_key("surface_defaults.sample_lenght", ["surface_defaults", "sample_lenght"], 1.0e-3),
+    _bad_key("surfaces.grade7.Ra_measured", ["surfaces", "grade7", "Ra_measured"], float("nan")),
+    _bad_key("contact.levels", ["contact", "levels"], 10),
+    _bad_key("operating_points.op1.speed_rpm", ["operating_points", "op1", "speed_rpm"], -100.0),
+    _bad_key("materials.gear_steel.poisson_ratio", ["materials", "gear_steel", "poisson_ratio"], 0.9),
+    _bad_key("surfaces.grade5.fractal_dimension", ["surfaces", "grade5", "fractal_dimension"], 1.5),
+    _bad_key("surfaces.grade5.fractal_dimension", ["surfaces", "grade5", "fractal_dimension"], "two and a half"),
+    _bad_key("surfaces.grade6.fractal_roughness", ["surfaces", "grade6", "fractal_roughness"], 0.0),
+    _bad_key("surfaces.grade6.grid_points", ["surfaces", "grade6", "grid_points"], 0),
+    _bad_key("surface_defaults.grid_points", ["surface_defaults", "grid_points"], 100000),
+    _bad_key("surface_defaults.sample_length", ["surface_defaults", "sample_length"], -1.0e-3),
+    _bad_key("surface_defaults.ridges", ["surface_defaults", "ridges"], 0),
+    _bad_key("surface_defaults.gamma", ["surface_defaults", "gamma"], 1.0),
+    _bad_key("surface_defaults.realisations", ["surface_defaults", "realisations"], 2.5),
+    _bad_key("base_seed", ["base_seed"], -1),
+    _bad_key("asperities.eq5_factor", ["asperities", "eq5_factor"], 3),
+    _bad_key("contact.plastic_stiffness", ["contact", "plastic_stiffness"], "soft"),
+    _bad_key("specimens.nominal_area", ["specimens", "nominal_area"], 0.0),
+    _bad_key("mesh.slices", ["mesh", "slices"], 0),
+    _bad_key("operating_points", ["operating_points"], {}),
+    _bad_key("dynamics.mesh_damping_ratio", ["dynamics", "mesh_damping_ratio"], 2.0),
+    _bad_key("maps.fractal_dimension[0]", ["maps", "fractal_dimension"], [3.5, 2.5]),
+    # cross-key: what the schema cannot say (roughgear.config._check_cross_keys)
+    _bad_key("gear", ["gear", "teeth_driving"], 7),
+    _bad_key("maps.base.torque", ["maps", "base", "torque"], 333.0),
+    _bad_key("surface_defaults.cutoff_length", ["surface_defaults", "cutoff_length"], 1.0),
+    _bad_key("contact.material", ["contact", "material"], "unobtainium"),
+    _bad_key("mesh.max_force", ["mesh", "max_force"], 10.0),
+    Refusal("validation.measured_vibration: unknown operating point", _vibration_at_unknown_point,
+            "roughgear config error: config.validation.measured_vibration.op42: no such operating point"),
+    # data files named in the config
+    Refusal("measured_stiffness: NaN in a data row",
+            _measured_stiffness("load_N,stiffness_N_per_m\n100,2e8\n200,nan\n"),
+            "roughgear data error: measured.csv", "data row 2, column stiffness_N_per_m"),
+    Refusal("measured_stiffness: wrong column names", _measured_stiffness("load,stiffness\n100,2e8\n"),
+            "roughgear data error: measured.csv", "missing column(s)"),
+    Refusal("measured_stiffness: no data rows", _measured_stiffness("load_N,stiffness_N_per_m\n"),
+            "roughgear data error: measured.csv", "no data rows"),
+    Refusal("topography: not an x3p file", _topography(b"PK\x03\x04 not a zip at all"),
+            "roughgear data error: topography file 'data/scan.x3p'", "cannot be read as a topography"),
+    Refusal("topography: no such file", _topography(None),
+            "roughgear data error: topography file 'data/scan.x3p'", "no such file"),
+    Refusal("measured_vibration: NaN acceleration", _vibration_record("time_s,acceleration_m_s2", "nan"),
+            "roughgear data error: measured_vibration.csv", "data row 11, column acceleration_m_s2"),
+    Refusal("measured_vibration: time not increasing", _vibration_record("time_s,acceleration_m_s2", "time"),
+            "roughgear data error: measured_vibration.csv", "data row 11, column time_s"),
+    Refusal("measured_vibration: wrong column names", _vibration_record("time,acceleration", None),
+            "roughgear data error: measured_vibration.csv", "missing column(s)"),
+]
+REFUSALS_BY_ID = {case.id: case for case in REFUSALS}
+assert len(REFUSALS_BY_ID) == len(REFUSALS), "two refusal cases share an id"
+
+
+@pytest.mark.parametrize("case", REFUSALS, ids=[case.id for case in REFUSALS])
+def test_refused_study_stops_with_one_line_before_any_job(tmp_path, monkeypatch, case):
+    monkeypatch.chdir(tmp_path)
+    line = snakefile_refusal(case.build(tmp_path), tmp_path)
+    assert "\n" not in line, line
+    assert case.matches(line), line

@@ -10,7 +10,7 @@ from roughgear import mesh
 from roughgear.config import load_config, material_parameters, surface_parameters
 from roughgear.gear.geometry import GearPair, gear_geometry
 from roughgear.gear.tooth_stiffness import hertz_stiffness_linear, pair_compliance
-from roughgear.stages.asperities import catalogue_job
+from roughgear.stages.asperities import catalogue_from_dataset, catalogue_job
 from roughgear.stages.contact import contact_job
 from roughgear.stages.mesh import mesh_job, quasi_static_job
 from roughgear.stages.surfaces import surface_job
@@ -73,7 +73,7 @@ def contact_dataset():
     surface = surface_job(params, 0, config["base_seed"], "grade6")
     catalogue = catalogue_job(surface, 1, [0.5])
     c = config["contact"]
-    curves = contact_job(catalogue, material=material_parameters(config, "gear_steel"), levels=200,
+    curves = contact_job(catalogue_from_dataset(catalogue), catalogue.attrs, material=material_parameters(config, "gear_steel"), levels=200,
                          first_approach_fraction=c["first_approach_fraction"], plastic_stiffness=c["plastic_stiffness"],
                          traditional_variant="T1", elastic_stiffness="hertz", nominal_area=None,
                          sample_length=params["sample_length"], gamma=params["gamma"])

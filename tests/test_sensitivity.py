@@ -14,13 +14,14 @@ import xarray as xr
 from SALib.test_functions import Ishigami
 
 from roughgear import sensitivity
-from roughgear.config import load_config, map_surface_parameters, material_parameters, validate_config
+from roughgear import slices
+from roughgear.chain import ChainSettings, evaluate_rows
+from roughgear.config import load_config, validate_config
 from roughgear.database import sensitivity_indices_table
 from roughgear.errors import ConfigError
 from roughgear.stages.maps import map_part_job
 from roughgear.stages.sensitivity import (
     batch_count,
-    evaluate_point,
     ranking_table,
     samples_job,
     sobol_gather_job,
@@ -106,7 +107,8 @@ def test_fractal_roughness_is_sampled_log_uniformly_within_bounds():
     for name in ("torque", "speed", "fractal_dimension"):
         low, high = BOUNDS["speed_rpm" if name == "speed" else name]
         assert samples[name].min() >= low and samples[name].max() <= high
-        assert samples[name].attrs["units"] == sensitivity.PARAMETER_UNITS[name]
+        assert samples[name].attrs["units"] == {"torque": "N m", "speed": "rpm",
+                                                "fractal_dimension": "1"}[name]
     assert batch_count(SETTINGS) == -(-(n_sobol + n_morris) // 30) == 4
     xr.testing.assert_identical(samples, samples_job(SETTINGS))
 
@@ -192,23 +194,21 @@ def test_database_table_has_one_row_per_method_output_parameter_index():
 
 def test_model_run_of_a_sample_equals_the_maps_stage_at_a_grid_point():
     config = load_config(ROOT / "config" / "test" / "config.yaml")
-    maps = {k: v for k, v in config["maps"].items() if k != "recommendation"}
-    dynamics = {k: v for k, v in config["dynamics"].items() if k != "figure_operating_point"}
-    model = dict(base_seed=config["base_seed"], surface_params=map_surface_parameters(config),
-                 eq5_factor=config["asperities"]["eq5_factor"],
-                 material=material_parameters(config, config["contact"]["material"]), contact=config["contact"],
-                 gear=config["gear"], mesh_params=config["mesh"], dynamics=dynamics)
+    params = slices.rule_slice("map_part", config)["maps"]
+    maps = params.pop("maps")
     base = maps["base"]
     d_index = maps["fractal_dimension"].index(base["fractal_dimension"])
-    part = map_part_job(dimension_index=d_index, seed=0, maps=maps, **model)
-    k_max, rms = evaluate_point(torque=base["torque"], speed_rpm=base["speed_rpm"],
-                                fractal_dimension=base["fractal_dimension"],
-                                fractal_roughness=base["fractal_roughness"], seed=0, **model)
+    part = map_part_job(dimension_index=d_index, seed=0, maps=maps, **params)
+    # the batch rule's slice runs the same chain as the map parts
+    assert slices.rule_slice("sensitivity_batch", config)["model"] == params
+    out = evaluate_rows(ChainSettings.from_slice(params), torque=[base["torque"]],
+                        speed_rpm=[base["speed_rpm"]], fractal_dimension=[base["fractal_dimension"]],
+                        fractal_roughness=[base["fractal_roughness"]], seed=0)
     at_base = part.sel(fractal_roughness=base["fractal_roughness"], method="nearest").isel(fractal_dimension=0, seed=0)
     # the map derives G by scaling one catalogue, the sample generates its surface at G:
     # the same numbers up to the rounding of z ~ G^(D-2)
-    assert k_max == pytest.approx(float(at_base["max_mesh_stiffness"]), rel=1e-6)
-    assert rms == pytest.approx(float(at_base["rms_acceleration"]), rel=1e-6)
+    assert out["max_mesh_stiffness"][0] == pytest.approx(float(at_base["max_mesh_stiffness"]), rel=1e-6)
+    assert out["rms_acceleration"][0] == pytest.approx(float(at_base["rms_acceleration"]), rel=1e-6)
 
 
 def with_sensitivity(path, value):

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from roughgear.errors import ConfigError
-from roughgear.stages.surfaces import surface_height, surface_rng
+from roughgear.surface import surface_height, surface_rng
 from roughgear.surface import (
     SurfaceSpec,
     draw_phases,

@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from roughgear.errors import DataError
-from roughgear.stages.surfaces import measured_surface_job, surface_height
+from roughgear.stages.surfaces import measured_surface_job
+from roughgear.surface import surface_height
 from roughgear.surface import SurfaceSpec, fit_fractal_parameters
 from roughgear.topography import (
     detrend,

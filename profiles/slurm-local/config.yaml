@@ -9,7 +9,9 @@ slurm-no-account: true
 slurm-status-command: squeue
 slurm-init-seconds-before-status-checks: 5
 # outputs appear on the shared file system a little after a job ends
-latency-wait: 10
+latency-wait: 5
+# a local cluster answers at once: poll often
+seconds-between-status-checks: 2
 rerun-incomplete: true
 show-failed-logs: true
 # rules declare mem_mb, runtime (minutes) and threads; these fill what a rule leaves out

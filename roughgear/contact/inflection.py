@@ -18,7 +18,6 @@ import math
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.signal import savgol_filter
 
 from roughgear.errors import ConfigError
 
@@ -115,6 +114,10 @@ def log_curvature(
     grid = np.linspace(x[0], x[-1], count)
     step = grid[1] - grid[0]
     resampled = np.interp(grid, x, y)
+    # imported here: scipy.signal takes about 1.4 s to import, and every contact job (and
+    # each stage that reads contact files) would pay it at start-up
+    from scipy.signal import savgol_filter
+
     curvature = savgol_filter(resampled, window, polyorder=3, deriv=2, delta=step, mode="interp")
     return grid, curvature
 

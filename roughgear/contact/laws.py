@@ -27,6 +27,7 @@ elastoplastic contact between rough surfaces. Appl. Surf. Sci. 425:1138-1157.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Literal, get_args
 
@@ -188,6 +189,16 @@ class Material:
     def hardness_coefficient(self) -> float:
         """K = 0.454 + 0.41 nu of the softer body, - (sheet B.1)."""
         return 0.454 + 0.41 * float(self.poisson_ratio)
+
+    @classmethod
+    def from_parameters(cls, params: Mapping[str, float]) -> Material:
+        """Two bodies of one material from its config entry (``materials.<name>``).
+
+        Keys ``youngs_modulus`` (Pa), ``poisson_ratio`` and ``hardness`` (Pa); E* from
+        :func:`effective_modulus` of two equal bodies.
+        """
+        e, nu = float(params["youngs_modulus"]), float(params["poisson_ratio"])
+        return cls.from_bodies(e, nu, e, nu, float(params["hardness"]))
 
     @classmethod
     def from_bodies(

@@ -10,7 +10,10 @@
   :class:`DynamicResult`;
 - :mod:`roughgear.dynamics.integrator`: the compiled fixed-step RK4 kernel and a plain-Python
   reference right-hand side;
-- :mod:`roughgear.dynamics.signals`: RMS, peak-to-peak, amplitude spectrum, mesh harmonics.
+- :mod:`roughgear.dynamics.signals`: RMS, peak-to-peak, amplitude spectrum, mesh harmonics,
+  and the :class:`~roughgear.dynamics.signals.RecordMetrics` of a record;
+- :mod:`roughgear.dynamics.run`: one operating point (system, run and record metrics), as the
+  dynamics stage and :mod:`roughgear.chain` run it.
 
 All quantities are SI (m, N, Pa, s, rad) unless a name says otherwise.
 """

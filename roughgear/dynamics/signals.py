@@ -9,13 +9,17 @@ amplitudes at k f_m, k = 1..5.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from roughgear.errors import ConfigError
+from roughgear import checks
+from roughgear.errors import ConfigError, NumericalError
 
 __all__ = [
+    "RecordMetrics",
+    "record_metrics",
     "amplitude_spectrum",
     "harmonic_amplitudes",
     "peak_to_peak",
@@ -25,22 +29,13 @@ __all__ = [
 
 
 def _signal(signal: ArrayLike, minimum: int = 1) -> NDArray[np.float64]:
-    x = np.asarray(signal, dtype=np.float64)
-    if x.ndim != 1 or x.size < minimum:
-        raise ConfigError(
-            f"signal has shape {x.shape}; allowed: a 1-D array of >= {minimum} samples"
-        )
-    if not np.all(np.isfinite(x)):
-        raise ConfigError("signal holds non-finite values; allowed: finite values")
-    return x
+    """The samples as a 1-D float64 array of >= ``minimum`` finite values."""
+    return checks.finite_vector("signal", signal, minimum)
 
 
 def _rate(name: str, value: float) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)) or (
-        not math.isfinite(float(value)) or float(value) <= 0.0
-    ):
-        raise ConfigError(f"{name}={value!r}; allowed: a finite number > 0 [Hz]")
-    return float(value)
+    """A sampling rate or frequency: a finite number > 0 [Hz]."""
+    return checks.positive(name, value, unit="Hz")
 
 
 def rms(signal: ArrayLike) -> float:
@@ -216,3 +211,89 @@ def harmonic_amplitudes(
     k = np.arange(1, n_harmonics + 1)
     phase = np.exp(-2j * np.pi * np.outer(k, np.arange(n)) * f_m / rate)
     return 2.0 / n * np.abs(phase @ x)
+
+
+@dataclass(frozen=True)
+class RecordMetrics:
+    """What one steady-state record of a dynamic run is summarised by (paper Sec. 3.2).
+
+    Attributes
+    ----------
+    rms_acceleration, peak_to_peak_acceleration : float
+        Of the analysed acceleration (the driving gear's vertical axis), m/s^2.
+    frequency, amplitude : ndarray
+        Its one-sided amplitude spectrum (Hz, m/s^2), :func:`amplitude_spectrum`.
+    harmonic_amplitude : ndarray
+        Amplitudes at k f_m, k = 1 .. n, m/s^2 (:func:`harmonic_amplitudes`).
+    max_mesh_stiffness, mean_mesh_stiffness, min_mesh_stiffness : float
+        Of the tangent mesh stiffness while the teeth are in contact, N/m.
+    fraction_beyond_contact_curve : float
+        Share of the record whose force per pair exceeds the range the rough contact law
+        covers (0 for a law with no limit, such as smooth Hertz).
+    """
+
+    rms_acceleration: float
+    peak_to_peak_acceleration: float
+    frequency: NDArray[np.float64]
+    amplitude: NDArray[np.float64]
+    harmonic_amplitude: NDArray[np.float64]
+    max_mesh_stiffness: float
+    mean_mesh_stiffness: float
+    min_mesh_stiffness: float
+    fraction_beyond_contact_curve: float
+
+
+def record_metrics(acceleration: ArrayLike, rate: float, mesh_frequency: float,
+                   n_harmonics: int, *, mesh_stiffness: ArrayLike, contact_lost: ArrayLike,
+                   mesh_force: ArrayLike, pairs_in_contact: ArrayLike,
+                   contact_law_limit: float = math.nan, where: str = "record") -> RecordMetrics:
+    """RMS, peak-to-peak, spectrum, mesh harmonics and mesh-stiffness range of a record.
+
+    Parameters
+    ----------
+    acceleration : array_like, shape (n,)
+        The analysed acceleration, m/s^2, sampled at ``rate`` Hz.
+    rate, mesh_frequency : float
+        Sampling rate and f_m, Hz.
+    n_harmonics : int
+        Mesh harmonics to measure.
+    mesh_stiffness : array_like, shape (n,)
+        Tangent mesh stiffness of the record, N/m.
+    contact_lost : array_like of bool, shape (n,)
+        Where the mesh force is zero although pairs are in geometric contact.
+    mesh_force : array_like, shape (n,)
+        Dynamic mesh force (paper Eq. 15), N.
+    pairs_in_contact : array_like of int, shape (n,)
+        Tooth pairs in geometric contact.
+    contact_law_limit : float, optional
+        Pair force beyond which the contact law is extrapolated, N; NaN: no limit.
+    where : str, optional
+        What the record is, for error messages.
+
+    Returns
+    -------
+    RecordMetrics
+
+    Raises
+    ------
+    NumericalError
+        If the teeth lost contact over the whole record.
+    """
+    signal = _signal(acceleration)
+    frequency, amplitude = amplitude_spectrum(signal, rate, mesh_frequency)
+    harmonics = harmonic_amplitudes(signal, rate, mesh_frequency, n_harmonics)
+    in_contact = ~np.asarray(contact_lost, dtype=bool)
+    if not np.any(in_contact):
+        raise NumericalError(f"{where}: the teeth lost contact over the whole record")
+    k = np.asarray(mesh_stiffness, dtype=np.float64)
+    limit = float(contact_law_limit)
+    per_pair = np.asarray(mesh_force, dtype=np.float64) / np.maximum(pairs_in_contact, 1)
+    beyond = float(np.mean(per_pair > limit)) if np.isfinite(limit) else 0.0
+    return RecordMetrics(
+        rms_acceleration=rms(signal), peak_to_peak_acceleration=peak_to_peak(signal),
+        frequency=frequency, amplitude=amplitude, harmonic_amplitude=harmonics,
+        max_mesh_stiffness=float(k[in_contact].max()),
+        mean_mesh_stiffness=float(k[in_contact].mean()),
+        min_mesh_stiffness=float(k[in_contact].min()),
+        fraction_beyond_contact_curve=beyond,
+    )

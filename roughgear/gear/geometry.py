@@ -13,7 +13,9 @@ driving gear's base circle (sheet Section 0), in metres.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -135,6 +137,28 @@ class GearPair:
     cutter_tip_radius_coefficient: float | None = None
     tip_shortening: bool = False
     centre_distance: float | None = None
+
+    @classmethod
+    def from_section(cls, gear: Mapping[str, Any]) -> GearPair:
+        """The pair of a ``gear`` config section (angles in degrees there, ``*_deg``).
+
+        Keys ``teeth_driving``, ``teeth_driven``, ``module`` (m), ``pressure_angle_deg``,
+        ``shift_driving``, ``shift_driven``, ``face_width`` (m), ``addendum_coefficient``,
+        ``tip_clearance_coefficient``, ``cutter_tip_radius_coefficient``,
+        ``tip_shortening`` and ``centre_distance`` (m or None); other keys (masses,
+        inertias, bores) are ignored.
+        """
+        return cls(
+            teeth_driving=int(gear["teeth_driving"]), teeth_driven=int(gear["teeth_driven"]),
+            module=float(gear["module"]),
+            pressure_angle=math.radians(float(gear["pressure_angle_deg"])),
+            shift_driving=float(gear["shift_driving"]), shift_driven=float(gear["shift_driven"]),
+            face_width=float(gear["face_width"]),
+            addendum_coefficient=float(gear["addendum_coefficient"]),
+            tip_clearance_coefficient=float(gear["tip_clearance_coefficient"]),
+            cutter_tip_radius_coefficient=gear["cutter_tip_radius_coefficient"],
+            tip_shortening=bool(gear["tip_shortening"]), centre_distance=gear["centre_distance"],
+        )
 
     def __post_init__(self) -> None:
         for name in ("teeth_driving", "teeth_driven"):

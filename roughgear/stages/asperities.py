@@ -9,6 +9,7 @@ import xarray as xr
 
 from roughgear import asperity
 from roughgear.io import check_finite, provenance_attributes
+from roughgear.variables import describe
 
 __all__ = ["catalogue_job", "catalogue_from_dataset"]
 
@@ -20,7 +21,8 @@ def catalogue_job(surface_ds: xr.Dataset, eq5_factor: int,
     Parameters
     ----------
     surface_ds : xarray.Dataset
-        From :func:`surface_job` (``height(y, x)`` in m, attributes ``fractal_dimension``, ``gamma``).
+        From :func:`surface_job` (``height(y, x)`` in m, attributes ``fractal_dimension``,
+        ``gamma``).
     eq5_factor : {1, 2}
         Factor of Eq. 5 (see :func:`roughgear.asperity.base_diameter`).
     catalogue_levels : sequence of float
@@ -45,31 +47,30 @@ def catalogue_job(surface_ds: xr.Dataset, eq5_factor: int,
     fractions = np.asarray(sorted(catalogue_levels, reverse=True), dtype=np.float64)
     flat = fractions * (cat.height[0] if cat.n_asperities else 0.0)
     scales = asperity.asperity_scales(cat, flat, profile_dimension, gamma, eq5_factor)
-    nan_ok = {"valid_nan": "yes", "comment": "NaN where the flat does not touch the asperity"}
-    ds = xr.Dataset(
+    per_level = ("level", "asperity")
+    ds = describe(xr.Dataset(
         {
-            "x": ("asperity", cat.x, {"units": "m", "long_name": "peak position along x"}),
-            "y": ("asperity", cat.y, {"units": "m", "long_name": "peak position along y"}),
-            "height": ("asperity", cat.height, {"units": "m", "long_name": "peak height A_i above the mean plane"}),
-            "row": ("asperity", cat.row, {"units": "1", "long_name": "grid row (y index) of the peak"}),
-            "col": ("asperity", cat.col, {"units": "1", "long_name": "grid column (x index) of the peak"}),
-            "basin_size": ("asperity", cat.basin_size, {"units": "1", "long_name": "nodes in the steepest-ascent basin", "sample_dimension": "node"}),
-            "basin_start": ("asperity", cat.basin_start, {"units": "1", "long_name": "offset of the basin in node_height"}),
-            "node_height": ("node", cat.node_height, {"units": "m", "long_name": "height of basin nodes above the mean plane, grouped by asperity (grid order within a basin)"}),
-            "flat_height": ("level", flat, {"units": "m", "long_name": "height d of the rigid flat above the mean plane"}),
-            "truncated_node_count": (("level", "asperity"), scales.node_count.T, {"units": "1", "long_name": "basin nodes above the flat, M_ri"}),
-            "truncated_area": (("level", "asperity"), scales.truncated_area.T, {"units": "m2", "long_name": "truncated area M_ri dx dy"}),
-            "truncated_radius": (("level", "asperity"), scales.truncated_radius.T, {"units": "m", "long_name": "truncated radius r_t,i (Eq. 6)"}),
-            "base_diameter": (("level", "asperity"), scales.base_diameter.T, {"units": "m", "long_name": "base diameter l_i (Eq. 5)", **nan_ok}),
-            "asperity_fractal_roughness": (("level", "asperity"), scales.fractal_roughness.T, {"units": "m", "long_name": "fractal roughness G_i of the asperity (Eq. 5)", **nan_ok}),
-            "frequency_index": (("level", "asperity"), scales.frequency_index.T, {"units": "1", "long_name": "frequency index n_i = -ln(l_i)/ln(gamma) (Eq. 5)", **nan_ok}),
+            "x": ("asperity", cat.x),
+            "y": ("asperity", cat.y),
+            "height": ("asperity", cat.height),
+            "row": ("asperity", cat.row),
+            "col": ("asperity", cat.col),
+            "basin_size": ("asperity", cat.basin_size),
+            "basin_start": ("asperity", cat.basin_start),
+            "node_height": ("node", cat.node_height),
+            "flat_height": ("level", flat),
+            "truncated_node_count": (per_level, scales.node_count.T),
+            "truncated_area": (per_level, scales.truncated_area.T),
+            "truncated_radius": (per_level, scales.truncated_radius.T),
+            "base_diameter": (per_level, scales.base_diameter.T),
+            "asperity_fractal_roughness": (per_level, scales.fractal_roughness.T),
+            "frequency_index": (per_level, scales.frequency_index.T),
         },
-        coords={
-            "level_fraction": ("level", fractions, {"units": "1", "long_name": "flat height / highest peak height"}),
-        },
-    )
+        coords={"level_fraction": ("level", fractions)},
+    ), "asperities")
     ds.attrs.update(provenance_attributes(
-        f"asperity catalogue of surface {surface_ds.attrs.get('surface', '')} seed {surface_ds.attrs.get('seed', '')}",
+        f"asperity catalogue of surface {surface_ds.attrs.get('surface', '')} "
+        f"seed {surface_ds.attrs.get('seed', '')}",
         {"eq5_factor": eq5_factor, "catalogue_levels": list(map(float, catalogue_levels))},
     ))
     ds.attrs.update(
@@ -85,7 +86,7 @@ def catalogue_job(surface_ds: xr.Dataset, eq5_factor: int,
 
 
 def catalogue_from_dataset(ds: xr.Dataset) -> asperity.AsperityCatalogue:
-    """Rebuild an :class:`~roughgear.asperity.AsperityCatalogue` from :func:`catalogue_job` output."""
+    """The :class:`~roughgear.asperity.AsperityCatalogue` of a :func:`catalogue_job` dataset."""
     return asperity.AsperityCatalogue(
         row=ds["row"].values.astype(np.int64), col=ds["col"].values.astype(np.int64),
         x=ds["x"].values, y=ds["y"].values, height=ds["height"].values,

@@ -16,15 +16,17 @@ import pandas as pd
 import xarray as xr
 
 from roughgear.contact.bem import BEM_LIBRARY, bem_contact_curve
+from roughgear.contact.comparator import CURVE_MODELS as MODELS
 from roughgear.errors import NumericalError
+from roughgear.interpolate import interpolate_loglog
 from roughgear.io import check_finite, provenance_attributes
-from roughgear.stages.contact import MODELS, interpolate_loglog
+from roughgear.variables import describe
 
 __all__ = ["bem_level_indices", "bem_job", "bem_comparison_table"]
 
 
 def bem_level_indices(n_levels: int, count: int | None) -> np.ndarray:
-    """Indices of ``count`` contact-stage levels evenly spread over ``n_levels`` (first and last kept).
+    """Indices of ``count`` contact-stage levels evenly spread over ``n_levels`` (first, last kept).
 
     The contact stage's approaches are log-spaced, so an even spread in index is an even
     spread in log(approach). ``count`` None (or >= ``n_levels``) keeps every level.
@@ -88,25 +90,28 @@ def bem_job(surface_ds: xr.Dataset, contact_ds: xr.Dataset, *, levels: int | Non
     # a deeper flat never carries less load; the slack allows the solver's relative tolerance
     if curve.load[-1] <= 0 or np.any(np.diff(curve.load) < -10.0 * tolerance * curve.load[1:]):
         raise NumericalError(f"{where}: BEM load is not positive and non-decreasing with approach")
-    data = {
-        "load": ("level", curve.load * scale, {"units": "N", "long_name": "normal load on the nominal area (BEM)"}),
-        "stiffness": ("level", curve.stiffness * scale, {"units": "N m-1", "long_name": "normal contact stiffness dP/d(approach), centred difference of the BEM load"}),
-        "real_area": ("level", curve.real_area * scale, {"units": "m2", "long_name": "real contact area (nodes carrying pressure, BEM)"}),
-        "plastic_area": ("level", curve.plastic_area * scale, {"units": "m2", "long_name": "contact area at the hardness cap (BEM)"}),
-        "approach": ("level", approach, {"units": "m", "long_name": "approach of the flat from first contact, A_1 - d"}),
-        "flat_height": ("level", flats, {"units": "m", "long_name": "height d of the flat above the mean plane"}),
-        "stiffness_step": ("level", curve.stiffness_step, {"units": "m", "long_name": "half-width of the centred stiffness difference"}),
-        "iterations": ("level", curve.iterations, {"units": "1", "long_name": "constrained conjugate-gradient iterations of the solve at d"}),
-    }
-    ds = xr.Dataset(data, coords={"level": ("level", index, {"units": "1", "long_name": "index of the flat position in the contact stage's sweep"})})
-    params = {"levels": levels, "plasticity": plasticity, "tolerance": tolerance, "stiffness_step": stiffness_step}
+    ds = describe(xr.Dataset({
+        "load": ("level", curve.load * scale),
+        "stiffness": ("level", curve.stiffness * scale),
+        "real_area": ("level", curve.real_area * scale),
+        "plastic_area": ("level", curve.plastic_area * scale),
+        "approach": ("level", approach),
+        "flat_height": ("level", flats),
+        "stiffness_step": ("level", curve.stiffness_step),
+        "iterations": ("level", curve.iterations),
+    }, coords={"level": ("level", index)}), "contact_bem")
+    params = {"levels": levels, "plasticity": plasticity, "tolerance": tolerance,
+              "stiffness_step": stiffness_step}
     ds.attrs.update(provenance_attributes(
-        f"FFT-BEM contact curve of {contact_ds.attrs.get('surface', '')} seed {contact_ds.attrs.get('seed', '')}", params))
+        f"FFT-BEM contact curve of {contact_ds.attrs.get('surface', '')} "
+        f"seed {contact_ds.attrs.get('seed', '')}", params))
     ds.attrs.update(
         surface=contact_ds.attrs.get("surface", ""), seed=int(contact_ds.attrs.get("seed", 0)),
-        solver=f"{BEM_LIBRARY} FreeFFTElasticHalfSpace (non-periodic), constrained conjugate gradients",
+        solver=f"{BEM_LIBRARY} FreeFFTElasticHalfSpace (non-periodic), "
+               "constrained conjugate gradients",
         plasticity=int(bool(plasticity)), effective_modulus=modulus,
-        hardness=float(contact_ds.attrs["hardness"]), nominal_area=float(contact_ds.attrs["nominal_area"]),
+        hardness=float(contact_ds.attrs["hardness"]),
+        nominal_area=float(contact_ds.attrs["nominal_area"]),
         patch_area=patch_area, tolerance=tolerance, stiffness_step_fraction=stiffness_step,
         units_of_attributes="effective_modulus, hardness: Pa; nominal_area, patch_area: m2",
     )
@@ -157,13 +162,14 @@ def bem_comparison_table(pairs: Sequence[tuple[xr.Dataset, xr.Dataset]]) -> pd.D
             flat_decade = np.floor(np.log10(np.where(flat, load, 1.0))).astype(np.int64)
             for k in np.unique(decade[valid]):
                 chosen = difference[valid & (decade == k)]
-                rows.append(dict(surface=bem.attrs["surface"], seed=int(bem.attrs["seed"]), model=model,
-                                 load_low_N=10.0**k, load_high_N=10.0 ** (k + 1), n_points=int(chosen.size),
-                                 n_zero_bem_stiffness=int(np.count_nonzero(flat & (flat_decade == k))),
+                zero_stiffness = int(np.count_nonzero(flat & (flat_decade == k)))
+                rows.append(dict(surface=bem.attrs["surface"], seed=int(bem.attrs["seed"]),
+                                 model=model, load_low_N=10.0**k, load_high_N=10.0 ** (k + 1),
+                                 n_points=int(chosen.size), n_zero_bem_stiffness=zero_stiffness,
                                  mean_relative_difference=float(chosen.mean()),
                                  mean_abs_relative_difference=float(np.abs(chosen).mean()),
                                  max_abs_relative_difference=float(np.abs(chosen).max())))
-    columns = ["surface", "seed", "model", "load_low_N", "load_high_N", "n_points", "n_zero_bem_stiffness",
-               "mean_relative_difference",
+    columns = ["surface", "seed", "model", "load_low_N", "load_high_N", "n_points",
+               "n_zero_bem_stiffness", "mean_relative_difference",
                "mean_abs_relative_difference", "max_abs_relative_difference"]
     return pd.DataFrame(rows, columns=columns)

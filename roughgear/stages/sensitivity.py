@@ -1,7 +1,7 @@
 """Global sensitivity stage: SALib designs, batched model runs and the Sobol/Morris gather.
 
-The model of one sample row (torque, speed, D3, G3) is the maps stage's model of one point
-(:func:`roughgear.stages.maps.point_tables`, :func:`roughgear.stages.maps.point_dynamics`):
+The model of one sample row (torque, speed, D3, G3) is the in-process chain of the maps
+(:func:`roughgear.chain.evaluate_rows`):
 surface realisation -> asperity catalogue -> contact curve -> mesh table -> dynamics, and
 the outputs are the maps' maximum dynamic tangent mesh stiffness (N m-1) and RMS vertical
 acceleration (m s-2). Every row uses the same surface realisation (config
@@ -19,12 +19,12 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from roughgear import asperity, sensitivity
+from roughgear import sensitivity
+from roughgear.chain import ChainSettings, evaluate_rows
 from roughgear.io import check_finite, provenance_attributes
-from roughgear.stages.maps import point_dynamics, point_tables
-from roughgear.stages.surfaces import surface_height, surface_spec
+from roughgear.variables import describe
 
-__all__ = ["samples_job", "evaluate_point", "batch_job", "sobol_gather_job", "ranking_table", "batch_count"]
+__all__ = ["samples_job", "batch_job", "sobol_gather_job", "ranking_table", "batch_count"]
 
 METHODS = ("sobol", "morris")
 
@@ -35,7 +35,8 @@ def _problem(settings: Mapping[str, Any]) -> dict[str, Any]:
 
 def batch_count(settings: Mapping[str, Any]) -> int:
     """Number of batch jobs: ceil((Sobol rows + Morris rows) / batch_size)."""
-    n_sobol, n_morris = sensitivity.design_sizes(settings["base_samples"], settings["morris"]["trajectories"])
+    n_sobol, n_morris = sensitivity.design_sizes(settings["base_samples"],
+                                                 settings["morris"]["trajectories"])
     return -(-(n_sobol + n_morris) // int(settings["batch_size"]))
 
 
@@ -57,91 +58,49 @@ def samples_job(settings: Mapping[str, Any]) -> xr.Dataset:
     problem = _problem(settings)
     seed = int(settings["seed"])
     sobol = sensitivity.sobol_design(problem, settings["base_samples"], seed)
-    morris = sensitivity.morris_design(problem, settings["morris"]["trajectories"], settings["morris"]["levels"], seed)
+    morris = sensitivity.morris_design(problem, settings["morris"]["trajectories"],
+                                       settings["morris"]["levels"], seed)
     design = np.vstack([sobol, morris])
     values = sensitivity.to_physical(design)
     methods = np.array(["sobol"] * len(sobol) + ["morris"] * len(morris), dtype=object)
-    data = {name: ("sample", values[name], {"units": sensitivity.PARAMETER_UNITS[name],
-                                            "long_name": name.replace("_", " ")})
-            for name in sensitivity.PARAMETERS}
-    data["log10_fractal_roughness"] = ("sample", design[:, 3],
-                                       {"units": "1", "long_name": "log10 of G3 / 1 m (sampled uniformly)"})
-    ds = xr.Dataset(data, coords={
-        "sample": ("sample", np.arange(len(design)), {"units": "1", "long_name": "row of the design"}),
-        "method": ("sample", methods, {"units": "1", "long_name": "design the row belongs to"}),
-    })
+    data = {name: ("sample", values[name]) for name in sensitivity.PARAMETERS}
+    data["log10_fractal_roughness"] = ("sample", design[:, 3])
+    ds = describe(xr.Dataset(data, coords={
+        "sample": ("sample", np.arange(len(design))),
+        "method": ("sample", methods),
+    }), "sensitivity_samples")
     ds.attrs.update(provenance_attributes("SALib designs of the global sensitivity analysis",
                                           {"sensitivity": dict(settings)}))
     ds.attrs.update(n_sobol=len(sobol), n_morris=len(morris))
     return ds
 
 
-def evaluate_point(*, torque: float, speed_rpm: float, fractal_dimension: float, fractal_roughness: float,
-                   seed: int, base_seed: int, surface_params: Mapping[str, Any], eq5_factor: int,
-                   material: Mapping[str, float], contact: Mapping[str, Any], gear: Mapping[str, Any],
-                   mesh_params: Mapping[str, Any], dynamics: Mapping[str, Any]) -> tuple[float, float]:
-    """Maximum mesh stiffness (N m-1) and RMS acceleration (m s-2) at one (T, S, D3, G3).
-
-    Parameters
-    ----------
-    torque : float
-        Driving torque, N m.
-    speed_rpm : float
-        Driving speed, rpm.
-    fractal_dimension, fractal_roughness : float
-        D3 and G3 (m) of the surface.
-    seed, base_seed : int
-        Realisation (the same for every sample: common random numbers) and config base seed.
-    surface_params : mapping
-        Resolved surface parameters of the map surfaces (grid, L, M, gamma, L_s).
-    eq5_factor : int
-        Factor of Eq. 5.
-    material, contact, gear, mesh_params, dynamics : mapping
-        The maps stage's config slices.
-
-    Returns
-    -------
-    tuple of float
-        ``max_mesh_stiffness`` and ``rms_acceleration`` as the maps stage defines them.
-    """
-    spec = surface_spec(dict(surface_params, fractal_dimension=float(fractal_dimension),
-                             fractal_roughness=float(fractal_roughness)))
-    catalogue = asperity.build_catalogue(surface_height(spec, base_seed, seed), spec.spacing)
-    tables = point_tables(catalogue, spec, model=dynamics["contact_model"], material=material, contact=contact,
-                          eq5_factor=eq5_factor, gear=gear, mesh_params=mesh_params,
-                          surface_name="sensitivity", seed=seed)
-    result = point_dynamics(tables, torque=float(torque), speed_rpm=float(speed_rpm), gear=gear, dynamics=dynamics)
-    return float(result["max_mesh_stiffness"]), float(result["rms_acceleration"])
-
-
-def batch_job(samples: xr.Dataset, *, batch: int, batch_size: int, seed: int, **model: Any) -> xr.Dataset:
+def batch_job(samples: xr.Dataset, *, batch: int, batch_size: int, seed: int,
+              **chain: Any) -> xr.Dataset:
     """Model outputs of the rows [batch * batch_size, (batch + 1) * batch_size) of ``samples``.
 
-    ``model`` holds the keyword arguments of :func:`evaluate_point` other than the four
-    parameters and the seed. Returns ``max_mesh_stiffness`` (N m-1) and
+    ``chain`` is the chain's config slice (:meth:`roughgear.chain.ChainSettings.from_slice`);
+    every row runs on realisation ``seed``. Returns ``max_mesh_stiffness`` (N m-1) and
     ``rms_acceleration`` (m s-2) over ``sample`` (the rows' indices; empty past the end).
     """
     start = int(batch) * int(batch_size)
     rows = samples.isel(sample=slice(start, start + int(batch_size)))
-    out = {name: np.empty(rows.sizes["sample"]) for name in sensitivity.OUTPUTS}
-    for i in range(rows.sizes["sample"]):
-        row = rows.isel(sample=i)
-        k_max, rms = evaluate_point(torque=float(row["torque"]), speed_rpm=float(row["speed"]),
-                                    fractal_dimension=float(row["fractal_dimension"]),
-                                    fractal_roughness=float(row["fractal_roughness"]), seed=seed, **model)
-        out["max_mesh_stiffness"][i], out["rms_acceleration"][i] = k_max, rms
-    ds = xr.Dataset(
-        {name: ("sample", out[name], {"units": sensitivity.OUTPUT_UNITS[name], "long_name": name.replace("_", " ")})
-         for name in sensitivity.OUTPUTS},
-        coords={"sample": ("sample", rows["sample"].values, {"units": "1", "long_name": "row of the design"})},
-    )
-    ds.attrs.update(provenance_attributes(f"global sensitivity model runs, batch {batch}",
-                                          {"batch": int(batch), "batch_size": int(batch_size), "seed": int(seed)}))
+    out = evaluate_rows(ChainSettings.from_slice(chain), torque=rows["torque"].values,
+                        speed_rpm=rows["speed"].values,
+                        fractal_dimension=rows["fractal_dimension"].values,
+                        fractal_roughness=rows["fractal_roughness"].values, seed=int(seed))
+    ds = describe(xr.Dataset({name: ("sample", out[name]) for name in sensitivity.OUTPUTS},
+                             coords={"sample": ("sample", rows["sample"].values)}),
+                  "sensitivity_batch")
+    ds.attrs.update(provenance_attributes(
+        f"global sensitivity model runs, batch {batch}",
+        {"batch": int(batch), "batch_size": int(batch_size), "seed": int(seed)}))
     check_finite(ds, f"sensitivity batch {batch}")
     return ds
 
 
-def sobol_gather_job(samples: xr.Dataset, batches: Sequence[xr.Dataset], settings: Mapping[str, Any]) -> xr.Dataset:
+def sobol_gather_job(samples: xr.Dataset, batches: Sequence[xr.Dataset],
+                     settings: Mapping[str, Any]) -> xr.Dataset:
     """Sobol S1/ST (with bootstrap intervals) and Morris statistics of both outputs.
 
     Parameters
@@ -163,22 +122,26 @@ def sobol_gather_job(samples: xr.Dataset, batches: Sequence[xr.Dataset], setting
     ValueError
         If the batches do not cover every row of the design exactly once.
     """
-    results = xr.concat([b for b in batches if b.sizes["sample"] > 0], dim="sample").sortby("sample")
+    results = xr.concat([b for b in batches if b.sizes["sample"] > 0],
+                        dim="sample").sortby("sample")
     if not np.array_equal(results["sample"].values, samples["sample"].values):
-        raise ValueError(f"the batches cover {results.sizes['sample']} rows, the design has {samples.sizes['sample']}")
+        raise ValueError(f"the batches cover {results.sizes['sample']} rows, the design has "
+                         f"{samples.sizes['sample']}")
     problem = _problem(settings)
     design = np.column_stack([samples[name].values for name in sensitivity.PARAMETERS[:3]]
                              + [samples["log10_fractal_roughness"].values])
     is_sobol = samples["method"].values == "sobol"
-    conf, resamples, seed = float(settings["conf_level"]), int(settings["num_resamples"]), int(settings["seed"])
+    conf, resamples = float(settings["conf_level"]), int(settings["num_resamples"])
+    seed = int(settings["seed"])
     sobol, morris, scale = {}, {}, {}
     for name in sensitivity.OUTPUTS:
         y = results[name].values
-        sobol[name] = sensitivity.sobol_indices(problem, y[is_sobol], num_resamples=resamples, conf_level=conf,
-                                                seed=seed)
+        sobol[name] = sensitivity.sobol_indices(problem, y[is_sobol], num_resamples=resamples,
+                                                conf_level=conf, seed=seed)
         morris[name] = sensitivity.morris_indices(problem, design[~is_sobol], y[~is_sobol],
-                                                  levels=settings["morris"]["levels"], num_resamples=resamples,
-                                                  conf_level=conf, seed=seed)
+                                                  levels=settings["morris"]["levels"],
+                                                  num_resamples=resamples, conf_level=conf,
+                                                  seed=seed)
         scale[name] = float(np.mean(y[~is_sobol]))
     ds = sensitivity.indices_dataset(sobol, morris, scale, conf_level=conf)
     ds.attrs.update(provenance_attributes("global sensitivity of the map metrics (Sobol, Morris)",
@@ -219,7 +182,8 @@ def ranking_table(indices: xr.Dataset, one_at_a_time: pd.DataFrame) -> pd.DataFr
                 "output": str(output), "parameter": str(p),
                 "oat_relative_change": float(change[p]),
                 "rank_oat": int(change.rank(ascending=False, method="min")[p]),
-                "S1": float(sel["S1"].sel(parameter=p)), "S1_conf": float(sel["S1_conf"].sel(parameter=p)),
+                "S1": float(sel["S1"].sel(parameter=p)),
+                "S1_conf": float(sel["S1_conf"].sel(parameter=p)),
                 "ST": float(total[p]), "ST_conf": float(sel["ST_conf"].sel(parameter=p)),
                 "rank_sobol_total": int(total.rank(ascending=False, method="min")[p]),
                 "morris_mu_star": float(mu_star[p]),

@@ -5,43 +5,13 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
-import numpy as np
 import xarray as xr
 
 from roughgear import surface
 from roughgear.io import check_finite, provenance_attributes
+from roughgear.variables import describe
 
-__all__ = ["surface_rng", "surface_spec", "surface_height", "surface_job", "measured_surface_job"]
-
-
-def surface_rng(base_seed: int, seed: int) -> np.random.Generator:
-    """Generator of realisation ``seed``: ``SeedSequence(base_seed, spawn_key=(seed,))``.
-
-    The phases depend on the seed only, not on the surface, so surfaces with the same seed
-    share their phases (common random numbers across grades; see :mod:`roughgear.surface`).
-    """
-    return np.random.default_rng(np.random.SeedSequence(base_seed, spawn_key=(seed,)))
-
-
-def surface_spec(params: Mapping[str, Any]) -> surface.SurfaceSpec:
-    """:class:`~roughgear.surface.SurfaceSpec` from a resolved surface config slice."""
-    return surface.SurfaceSpec(
-        fractal_dimension=float(params["fractal_dimension"]),
-        fractal_roughness=float(params["fractal_roughness"]),
-        sample_length=float(params["sample_length"]),
-        grid_points=int(params["grid_points"]),
-        ridges=int(params["ridges"]),
-        gamma=float(params["gamma"]),
-        cutoff_length=float(params["cutoff_length"]),
-        cap_at_nyquist=bool(params["cap_n_max_at_nyquist"]),
-    )
-
-
-def surface_height(spec: surface.SurfaceSpec, base_seed: int, seed: int) -> np.ndarray:
-    """Heights (m) of realisation ``seed`` above their mean plane, shape (N, N)."""
-    phases = surface.draw_phases(surface_rng(base_seed, seed), spec.ridges, spec.n_max)
-    z = surface.weierstrass_mandelbrot(spec, phases)
-    return z - z.mean()
+__all__ = ["surface_job", "measured_surface_job"]
 
 
 def surface_job(params: Mapping[str, Any], seed: int, base_seed: int, name: str = "") -> xr.Dataset:
@@ -65,17 +35,12 @@ def surface_job(params: Mapping[str, Any], seed: int, base_seed: int, name: str 
         ``fractal_roughness`` (m), ``sample_length`` (m), ``ridges``, ``gamma``, ``n_max``,
         ``seed``, ``Ra`` (m), ``Sq`` (m) and the other roughness parameters.
     """
-    spec = surface_spec(params)
-    z = surface_height(spec, base_seed, seed)
+    spec = surface.SurfaceSpec.from_parameters(params)
+    z = surface.surface_height(spec, base_seed, seed)
     coords = surface.grid(spec.sample_length, spec.grid_points)
     stats = surface.roughness_parameters(z)
-    ds = xr.Dataset(
-        {"height": (("y", "x"), z, {"units": "m", "long_name": "height above the mean plane"})},
-        coords={
-            "x": ("x", coords, {"units": "m", "long_name": "position along x"}),
-            "y": ("y", coords, {"units": "m", "long_name": "position along y"}),
-        },
-    )
+    ds = describe(xr.Dataset({"height": (("y", "x"), z)},
+                             coords={"x": ("x", coords), "y": ("y", coords)}), "surface")
     ds.attrs.update(provenance_attributes(f"3D W-M rough surface {name} seed {seed}", dict(params)))
     ds.attrs.update(
         surface=name, seed=int(seed), base_seed=int(base_seed),
@@ -86,7 +51,8 @@ def surface_job(params: Mapping[str, Any], seed: int, base_seed: int, name: str 
                                            spec.sample_length, spec.gamma, spec.n_max),
         **stats,
     )
-    ds.attrs["length_unit"] = "m (fractal_roughness, sample_length, grid_spacing, cutoff_length, Ra, Sq, Sp, Sv, Sz, Ra_expected)"
+    ds.attrs["length_unit"] = ("m (fractal_roughness, sample_length, grid_spacing, cutoff_length, "
+                               "Ra, Sq, Sp, Sv, Sz, Ra_expected)")
     check_finite(ds, f"surface {name} seed {seed}")
     return ds
 
@@ -125,13 +91,8 @@ def measured_surface_job(params: Mapping[str, Any], name: str = "") -> xr.Datase
     spec = dict(params["topography"])
     scan = measured_topography(spec, int(params["grid_points"]))
     coords = surface.grid(scan.sample_length, scan.height.shape[0])
-    ds = xr.Dataset(
-        {"height": (("y", "x"), scan.height, {"units": "m", "long_name": "measured height above the mean plane"})},
-        coords={
-            "x": ("x", coords, {"units": "m", "long_name": "position along x"}),
-            "y": ("y", coords, {"units": "m", "long_name": "position along y"}),
-        },
-    )
+    ds = describe(xr.Dataset({"height": (("y", "x"), scan.height)},
+                             coords={"x": ("x", coords), "y": ("y", coords)}), "measured_surface")
     ds.attrs.update(provenance_attributes(f"measured rough surface {name}", dict(params)))
     ds.attrs.update(
         source=scan.source, surface=name, seed=0, measured=1, file_format=scan.file_format,
@@ -143,7 +104,7 @@ def measured_surface_job(params: Mapping[str, Any], name: str = "") -> xr.Datase
         fit_wavenumber_min=scan.fit_wavenumbers[0], fit_wavenumber_max=scan.fit_wavenumbers[1],
         **surface.roughness_parameters(scan.height),
     )
-    ds.attrs["length_unit"] = ("m (fractal_roughness, sample_length, grid_spacing, scan_spacing_*, Ra, Sq, Sp, "
-                               "Sv, Sz); rad/m (fit_wavenumber_*)")
+    ds.attrs["length_unit"] = ("m (fractal_roughness, sample_length, grid_spacing, scan_spacing_*, "
+                               "Ra, Sq, Sp, Sv, Sz); rad/m (fit_wavenumber_*)")
     check_finite(ds, f"measured surface {name}")
     return ds

@@ -5,11 +5,9 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
-import numpy as np
 import pandas as pd
 
 from roughgear import surface
-from roughgear.stages.surfaces import surface_height, surface_spec
 
 __all__ = ["table2_job"]
 
@@ -38,11 +36,8 @@ def table2_job(surfaces: Mapping[str, Mapping[str, Any]], realisations: int,
     for name, params in surfaces.items():
         if params.get("Ra_measured") is None:
             continue
-        spec = surface_spec(params)
-        ra = np.array([
-            surface.roughness_parameters(surface_height(spec, base_seed, seed))["Ra"]
-            for seed in range(realisations)
-        ])
+        spec = surface.SurfaceSpec.from_parameters(params)
+        ra = surface.realisation_ra(spec, base_seed, range(realisations))
         measured = float(params["Ra_measured"])
         rows.append({
             "surface": name,

@@ -72,7 +72,7 @@ def test_hardness_caps_the_mean_contact_pressure():
 def wm_bem():
     """BEM curve of a small W-M surface of the tiny test profile at 6 of its contact levels."""
     pytest.importorskip("ContactMechanics")
-    from roughgear.stages.asperities import catalogue_job
+    from roughgear.stages.asperities import catalogue_from_dataset, catalogue_job
     from roughgear.stages.bem import bem_job
     from roughgear.stages.contact import contact_job
     from roughgear.stages.surfaces import surface_job
@@ -82,7 +82,7 @@ def wm_bem():
     surface = surface_job(params, seed=0, base_seed=config["base_seed"], name="grade6")
     catalogue = catalogue_job(surface, config["asperities"]["eq5_factor"], config["asperities"]["catalogue_levels"])
     material = config["materials"]["gear_steel"]
-    contact = contact_job(catalogue, material=material, levels=200, first_approach_fraction=1e-4,
+    contact = contact_job(catalogue_from_dataset(catalogue), catalogue.attrs, material=material, levels=200, first_approach_fraction=1e-4,
                           plastic_stiffness="derivative", traditional_variant="T1", elastic_stiffness="hertz",
                           nominal_area=None, sample_length=params["sample_length"], gamma=params["gamma"])
     return surface, contact, bem_job(surface, contact, levels=6, plasticity=True, tolerance=1e-6)
@@ -168,7 +168,7 @@ def test_a_stalled_warm_start_is_retried_from_cold():
     (benchmarks/bench_bem.py found it); the curve must still come out, monotone."""
     pytest.importorskip("ContactMechanics")
     from roughgear.contact.bem import bem_contact_curve
-    from roughgear.stages.surfaces import surface_height
+    from roughgear.surface import surface_height
     from roughgear.surface import SurfaceSpec
 
     spec = SurfaceSpec(2.5068, 8.2493e-10, 6.4e-4, 64)

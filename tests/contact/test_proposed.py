@@ -6,7 +6,7 @@ import pytest
 from roughgear.asperity import build_catalogue
 from roughgear.contact.laws import Material, kogut_etsion
 from roughgear.contact.proposed import approach_levels, proposed_curve
-from roughgear.stages.surfaces import surface_height
+from roughgear.surface import surface_height
 from roughgear.surface import SurfaceSpec
 
 STEEL = Material.from_bodies(210e9, 0.3, 210e9, 0.3, 0.994e9)

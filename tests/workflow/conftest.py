@@ -13,12 +13,24 @@ ROOT = Path(__file__).resolve().parents[2]
 TEST_CONFIG = ROOT / "config" / "test" / "config.yaml"
 
 
+def _without_bytecode(directory: str, names: list[str]) -> set[str]:
+    """Leave out Python bytecode and keep numba's on-disk cache (``*.nbi``, ``*.nbc``).
+
+    The cache is keyed by the hash of the function's source, not its path, so the copy's
+    jobs load the kernels compiled once per test run (tests/conftest.py) instead of each
+    compiling them again; a copy whose source differs recompiles, as a checkout would.
+    """
+    if Path(directory).name == "__pycache__":
+        return {name for name in names if not name.endswith((".nbi", ".nbc"))}
+    return set()
+
+
 def copy_project(target: Path) -> Path:
-    """Copy what the workflow needs (not results/, not .snakemake/) into ``target``."""
+    """Copy what the workflow needs (not results/, not .snakemake/, no bytecode) into ``target``."""
     for name in ("Snakefile", "workflow", "config", "roughgear", "profiles"):
         source = ROOT / name
         if source.is_dir():
-            shutil.copytree(source, target / name, ignore=shutil.ignore_patterns("__pycache__"))
+            shutil.copytree(source, target / name, ignore=_without_bytecode)
         else:
             shutil.copy2(source, target / name)
     return target
@@ -55,8 +67,9 @@ def planned_outputs(dry_run_stdout: str) -> set[str]:
 
 
 @pytest.fixture(scope="session")
-def completed_run(tmp_path_factory):
-    """One end-to-end run of config/test in a copy of the project, shared by the tests."""
+def completed_run(tmp_path_factory, compiled_dynamics):
+    """One end-to-end run of config/test in a copy of the project, shared by the tests
+    (after the dynamics kernel is compiled, so the copies take numba's cache along)."""
     workdir = copy_project(tmp_path_factory.mktemp("workflow"))
     shutil.copy2(TEST_CONFIG, workdir / "study.yaml")
     snakemake(workdir, "--cores", "2", "--configfile", "study.yaml")

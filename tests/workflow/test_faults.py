@@ -1,4 +1,4 @@
-"""Faults and reproducibility: a killed run resumes to the same results; clean runs agree bit for bit."""
+"""Faults and reproducibility: a killed run resumes to the results of a clean run, bit for bit."""
 
 import os
 import shutil
@@ -37,14 +37,14 @@ def assert_same_results(first: Path, second: Path) -> None:
         assert (first / f"results/validation/{csv}.csv").read_bytes() == (second / f"results/validation/{csv}.csv").read_bytes()
 
 
-def test_two_clean_runs_give_identical_numbers(completed_run, tmp_path):
-    workdir = copy_project(tmp_path)
-    shutil.copy2(TEST_CONFIG, workdir / "study.yaml")
-    snakemake(workdir, "--cores", "2", "--configfile", "study.yaml")
-    assert_same_results(completed_run, workdir)
-
-
 def test_killed_run_resumes_to_the_results_of_an_uninterrupted_run(completed_run, tmp_path):
+    """A second clean run, killed half-way and resumed, gives the first run's numbers bit for bit.
+
+    This one run proves both promises: the jobs finished before the kill and those run after
+    the resume all started from a clean copy, so equality with the session's run shows that
+    two clean runs agree and that a resumed run agrees (one full run of the profile fewer
+    than a separate test of each).
+    """
     workdir = copy_project(tmp_path)
     shutil.copy2(TEST_CONFIG, workdir / "study.yaml")
     env = dict(os.environ, PYTHONPATH=str(workdir))

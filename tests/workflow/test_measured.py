@@ -9,11 +9,11 @@ import pytest
 import xarray as xr
 import yaml
 
-from roughgear.stages.surfaces import surface_height
+from roughgear.surface import surface_height
 from roughgear.surface import SurfaceSpec
 from roughgear.topography import file_checksum
 
-from .conftest import TEST_CONFIG, copy_project, planned_outputs, refused_run, snakemake
+from .conftest import TEST_CONFIG, planned_outputs, snakemake
 
 pytestmark = pytest.mark.workflow
 
@@ -80,17 +80,4 @@ def test_measured_surface_runs_through_every_stage(completed_run, tmp_path):
     assert not any(p.startswith("results/surfaces/grade") for p in planned)
 
 
-@pytest.mark.parametrize("content, expected", [
-    (b"PK\x03\x04 not a zip at all", "cannot be read as a topography"),
-    (None, "no such file"),
-])
-def test_bad_topography_file_stops_before_any_job(tmp_path, content, expected):
-    (tmp_path / "project").mkdir()
-    workdir = copy_project(tmp_path / "project")
-    if content is not None:
-        (workdir / "data").mkdir()
-        (workdir / "data" / "scan.x3p").write_bytes(content)
-    study = yaml.safe_load(TEST_CONFIG.read_text())
-    study["surfaces"]["scan"] = {"topography": {"file": "data/scan.x3p"}, "grid_points": 128}
-    last = refused_run(workdir, study)
-    assert last.startswith("roughgear data error: topography file 'data/scan.x3p'") and expected in last, last
+# A missing or unreadable topography file is refused before any job: tests/test_config.py (REFUSALS).

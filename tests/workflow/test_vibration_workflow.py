@@ -12,7 +12,7 @@ import yaml
 from roughgear.config import load_config
 from roughgear.gear.geometry import mesh_frequency
 
-from .conftest import TEST_CONFIG, copy_project, planned_outputs, refused_run, snakemake
+from .conftest import planned_outputs, snakemake
 
 pytestmark = pytest.mark.workflow
 
@@ -98,29 +98,5 @@ def test_without_measured_files_there_is_no_comparison_target(completed_run):
     assert not (completed_run / "results/figures/vibration_measured.png").exists()
 
 
-@pytest.mark.parametrize("header, corrupt, expected", [
-    ("time_s,acceleration_m_s2", "nan", "data row 11, column acceleration_m_s2"),
-    ("time_s,acceleration_m_s2", "time", "data row 11, column time_s"),
-    ("time,acceleration", None, "missing column(s)"),
-])
-def test_malformed_vibration_file_stops_before_any_job(tmp_path, header, corrupt, expected):
-    config = load_config(TEST_CONFIG)
-    workdir = copy_project(tmp_path)
-    time, signal = synthetic_record(float(mesh_frequency(config["gear"]["teeth_driving"], 2000.0)))
-    if corrupt == "nan":
-        signal[10] = np.nan
-    elif corrupt == "time":
-        time[10] = time[9]
-    write_csv(workdir / "measured_vibration.csv", time, signal, header)
-    study = yaml.safe_load(TEST_CONFIG.read_text())
-    study.setdefault("validation", {})["measured_vibration"] = {"op1": "measured_vibration.csv"}
-    last = refused_run(workdir, study)
-    assert last.startswith("roughgear data error: measured_vibration.csv") and expected in last, last
-
-
-def test_measured_file_for_an_unknown_operating_point_stops_before_any_job(tmp_path):
-    workdir = copy_project(tmp_path)
-    study = yaml.safe_load(TEST_CONFIG.read_text())
-    study.setdefault("validation", {})["measured_vibration"] = {"op42": "measured_vibration.csv"}
-    last = refused_run(workdir, study)
-    assert last.startswith("roughgear config error: config.validation.measured_vibration.op42: no such operating point")
+# A malformed measured vibration file, or one for an unknown operating point, is refused
+# before any job: tests/test_config.py (REFUSALS).

@@ -10,6 +10,7 @@ import yaml
 
 from roughgear.config import load_config, surface_seeds
 
+from ..test_config import REFUSALS_BY_ID
 from .conftest import TEST_CONFIG, copy_project, planned_outputs, refused_run, snakemake
 
 pytestmark = pytest.mark.workflow
@@ -142,72 +143,17 @@ def test_same_config_gives_bit_identical_surfaces(completed_run, tmp_path):
     assert np.array_equal(first, second)
 
 
-BAD_OVERRIDES = [
-    ("surfaces.grade5.fractal_dimension", ["surfaces", "grade5", "fractal_dimension"], 3.2),
-    ("surfaces.grade6.fractal_roughness", ["surfaces", "grade6", "fractal_roughness"], -1.0e-9),
-    ("surface_defaults.grid_points", ["surface_defaults", "grid_points"], 5),
-    ("surface_defaults.sample_lenght", ["surface_defaults", "sample_lenght"], 1.0e-3),
-    ("surfaces.grade7.Ra_measured", ["surfaces", "grade7", "Ra_measured"], float("nan")),
-    ("contact.levels", ["contact", "levels"], 10),
-    ("gear", ["gear", "teeth_driving"], 7),
-    ("operating_points.op1.speed_rpm", ["operating_points", "op1", "speed_rpm"], -100.0),
-    ("maps.base.torque", ["maps", "base", "torque"], 333.0),
-    ("materials.gear_steel.poisson_ratio", ["materials", "gear_steel", "poisson_ratio"], 0.9),
-    ("surfaces.grade5.fractal_dimension", ["surfaces", "grade5", "fractal_dimension"], 1.5),
-    ("surfaces.grade5.fractal_dimension", ["surfaces", "grade5", "fractal_dimension"], "two and a half"),
-    ("surfaces.grade6.fractal_roughness", ["surfaces", "grade6", "fractal_roughness"], 0.0),
-    ("surfaces.grade6.grid_points", ["surfaces", "grade6", "grid_points"], 0),
-    ("surface_defaults.grid_points", ["surface_defaults", "grid_points"], 100000),
-    ("surface_defaults.sample_length", ["surface_defaults", "sample_length"], -1.0e-3),
-    ("surface_defaults.ridges", ["surface_defaults", "ridges"], 0),
-    ("surface_defaults.gamma", ["surface_defaults", "gamma"], 1.0),
-    ("surface_defaults.realisations", ["surface_defaults", "realisations"], 2.5),
-    ("surface_defaults.cutoff_length", ["surface_defaults", "cutoff_length"], 1.0),
-    ("base_seed", ["base_seed"], -1),
-    ("asperities.eq5_factor", ["asperities", "eq5_factor"], 3),
-    ("contact.plastic_stiffness", ["contact", "plastic_stiffness"], "soft"),
-    ("contact.material", ["contact", "material"], "unobtainium"),
-    ("specimens.nominal_area", ["specimens", "nominal_area"], 0.0),
-    ("mesh.slices", ["mesh", "slices"], 0),
-    ("mesh.max_force", ["mesh", "max_force"], 10.0),
-    ("operating_points", ["operating_points"], {}),
-    ("dynamics.mesh_damping_ratio", ["dynamics", "mesh_damping_ratio"], 2.0),
-    ("maps.fractal_dimension[0]", ["maps", "fractal_dimension"], [3.5, 2.5]),
-]
+# Three refusals run through `snakemake` itself: a schema error, a cross-key error and a
+# malformed data file. Every refusal case, these three included, is checked in process
+# against the Snakefile's validation calls in tests/test_config.py (REFUSALS).
+END_TO_END = ("surfaces.grade5.fractal_dimension=3.2", "mesh.max_force=10.0", "measured_stiffness: NaN in a data row")
 
 
-@pytest.mark.parametrize("key, path, value", BAD_OVERRIDES, ids=[b[0] for b in BAD_OVERRIDES])
-def test_bad_config_stops_before_any_job_and_writes_nothing(tmp_path, key, path, value):
+@pytest.mark.parametrize("case", [REFUSALS_BY_ID[name] for name in END_TO_END], ids=END_TO_END)
+def test_refused_study_stops_before_any_job_and_writes_nothing(tmp_path, case):
     workdir = copy_project(tmp_path)
-    study = yaml.safe_load(TEST_CONFIG.read_text())
-    defaults = load_config(TEST_CONFIG)
-    node = study
-    for depth, part in enumerate(path[:-1]):
-        if part not in node:  # a section the test profile leaves at its defaults
-            source = defaults
-            for section in path[: depth + 1]:
-                source = source[section]
-            node[part] = dict(source)
-        node = node[part]
-    node[path[-1]] = value
-    last = refused_run(workdir, study)
-    assert last.startswith("roughgear config error: config." + key), last
-
-
-@pytest.mark.parametrize("content, expected", [
-    ("load_N,stiffness_N_per_m\n100,2e8\n200,nan\n", "data row 2, column stiffness_N_per_m"),
-    ("load,stiffness\n100,2e8\n", "missing column(s)"),
-    ("load_N,stiffness_N_per_m\n", "no data rows"),
-])
-def test_malformed_measured_file_stops_before_any_job(tmp_path, content, expected):
-    workdir = copy_project(tmp_path)
-    (workdir / "measured.csv").write_text(content)
-    study = yaml.safe_load(TEST_CONFIG.read_text())
-    study["specimens"]["cases"] = {"grinding": {"fractal_dimension_profile": 1.4058,
-                                                "fractal_roughness_profile": 2.2826e-10,
-                                                "measured_stiffness": "measured.csv"}}
-    last = refused_run(workdir, study)
-    assert last.startswith("roughgear data error: measured.csv") and expected in last, last
+    last = refused_run(workdir, case.build(workdir))
+    assert case.matches(last), last
 
 
 def _rerun_plan(completed_run, tmp_path, change):
@@ -327,3 +273,18 @@ def test_figure_settings_rerun_only_their_figures(completed_run, tmp_path):
     assert not any(path.startswith(("results/surfaces", "results/asperities", "results/mesh", "results/dynamics/",
                                     "results/maps")) for path in planned), sorted(planned)
     assert not any(path.startswith("results/contact/") and not path.endswith("summary.nc") for path in planned)
+
+
+def test_report_builds_when_an_optional_stage_has_not_run_yet(completed_run, tmp_path):
+    """The README's order: the run, then the test command (which installs the BEM extra and
+    so adds the BEM rules to the DAG), then the report: the BEM figure does not exist yet."""
+    workdir = copy_project(tmp_path)
+    shutil.copytree(completed_run / "results", workdir / "results")
+    shutil.copytree(completed_run / ".snakemake", workdir / ".snakemake")
+    shutil.copy2(completed_run / "study.yaml", workdir / "study.yaml")
+    (workdir / "results/figures/contact_bem.png").unlink(missing_ok=True)
+    snakemake(workdir, "--configfile", "study.yaml", "--report", "results/report.html")
+    html = (workdir / "results/report.html").read_text(errors="replace")
+    # a figure of the report is an entry "path": {"name": ...} (rule metadata names outputs too)
+    assert '"results/figures/fig14_mesh_cycle.png": {"name"' in html
+    assert '"results/figures/contact_bem.png": {"name"' not in html

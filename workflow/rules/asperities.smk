@@ -4,7 +4,7 @@
 rule asperities:
     input:
         surface="results/surfaces/{surface}/seed{seed}.nc",
-        code=package_sources("asperity", "stages/asperities"),
+        code=script_code("asperities"),
     output:
         "results/asperities/{surface}/seed{seed}.nc",
     log:
@@ -19,7 +19,6 @@ rule asperities:
         + surface_parameters(CFG, wc.surface)["grid_points"] ** 2 * 400 // 1_000_000,
         runtime=5,
     params:
-        eq5_factor=CFG["asperities"]["eq5_factor"],
-        catalogue_levels=CFG["asperities"]["catalogue_levels"],
+        **rule_params("asperities"),
     script:
         "../scripts/asperities.py"

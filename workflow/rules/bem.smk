@@ -8,22 +8,9 @@ import sys
 from roughgear.config import bem_enabled, bem_surfaces
 from roughgear.contact.bem import BEM_LIBRARY
 
-BEM_CODE = CONTACT_CODE + [
-    path
-    for path in package_sources("contact/bem", "stages/bem")
-    if path not in CONTACT_CODE
-]
-
-
-# (surface, seed) pairs of the cross-check, and its config slice (the material comes
-# with the contact file)
+# (surface, seed) pairs of the cross-check (its config slice is roughgear.slices'; the
+# material comes with the contact file)
 BEM_CASES = [(name, seed) for name in bem_surfaces(CFG) for seed in CFG["bem"]["seeds"]]
-BEM_PARAMS = canonical(
-    {
-        key: CFG["bem"][key]
-        for key in ("levels", "plasticity", "tolerance", "stiffness_step")
-    }
-)
 BEM_CURVES = [f"results/contact/{name}/seed{seed}_bem.nc" for name, seed in BEM_CASES]
 BEM_CONTACT = [f"results/contact/{name}/seed{seed}.nc" for name, seed in BEM_CASES]
 
@@ -40,7 +27,7 @@ if bem_enabled(CFG):
         input:
             surface="results/surfaces/{surface}/seed{seed}.nc",
             contact="results/contact/{surface}/seed{seed}.nc",
-            code=BEM_CODE,
+            code=script_code("contact_bem"),
         output:
             "results/contact/{surface}/seed{seed}_bem.nc",
         log:
@@ -54,7 +41,7 @@ if bem_enabled(CFG):
             mem_mb=3000,
             runtime=30,
         params:
-            bem=BEM_PARAMS,
+            **rule_params("contact_bem"),
         script:
             "../scripts/contact_bem.py"
 
@@ -62,7 +49,7 @@ if bem_enabled(CFG):
         input:
             bem=BEM_CURVES,
             contact=BEM_CONTACT,
-            code=BEM_CODE,
+            code=script_code("bem_comparison"),
         output:
             "results/validation/bem_comparison.csv",
         log:
@@ -82,9 +69,9 @@ if bem_enabled(CFG):
         input:
             bem=BEM_CURVES,
             contact=BEM_CONTACT,
-            code=package_sources("plotting"),
+            code=script_code("bem_figure"),
         output:
-            report(
+            report_if_made(
                 "results/figures/contact_bem.png",
                 caption="../report/contact_bem.rst",
                 category="Contact (paper Sec. 3.1)",
@@ -100,7 +87,7 @@ if bem_enabled(CFG):
             mem_mb=1000,
             runtime=5,
         params:
-            labels=[f"{name} seed {seed}" for name, seed in BEM_CASES],
+            **rule_params("bem_figure"),
         script:
             "../scripts/bem_figure.py"
 

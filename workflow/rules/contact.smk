@@ -1,23 +1,10 @@
 # Stage 3: contact curves by the per-asperity model (Eq. 10) and the traditional model (Eqs. 3, 9).
 
-CONTACT_CODE = package_sources(
-    "interpolate",
-    "surface",
-    "asperity",
-    "stages/asperities",
-    "stages/contact",
-    "contact/__init__",
-    "contact/laws",
-    "contact/proposed",
-    "contact/traditional",
-    "contact/inflection",
-)
-
 
 rule contact:
     input:
         catalogue="results/asperities/{surface}/seed{seed}.nc",
-        code=CONTACT_CODE,
+        code=script_code("contact"),
     output:
         "results/contact/{surface}/seed{seed}.nc",
     log:
@@ -31,7 +18,7 @@ rule contact:
         mem_mb=2000,
         runtime=10,
     params:
-        contact=lambda wc: contact_parameters(wc.surface),
+        **rule_params("contact"),
     script:
         "../scripts/contact.py"
 
@@ -39,7 +26,7 @@ rule contact:
 rule contact_summary:
     input:
         curves=seeds_of("results/contact/{surface}/seed{seed}.nc"),
-        code=CONTACT_CODE,
+        code=script_code("contact_summary"),
     output:
         "results/contact/{surface}/summary.nc",
     log:
@@ -53,7 +40,7 @@ rule contact_summary:
         mem_mb=1000,
         runtime=5,
     params:
-        n_loads=CFG["contact"]["summary_loads"],
+        **rule_params("contact_summary"),
     script:
         "../scripts/contact_summary.py"
 
@@ -61,8 +48,8 @@ rule contact_summary:
 rule contact_specimens:
     input:
         summaries=expand("results/contact/{surface}/summary.nc", surface=SPECIMENS),
-        measured=list(measured_stiffness_files().values()),
-        code=CONTACT_CODE,
+        measured=list(slices.measured_stiffness_files(CFG).values()),
+        code=script_code("contact_specimens"),
     output:
         "results/validation/contact_specimens.csv",
     log:
@@ -76,8 +63,6 @@ rule contact_specimens:
         mem_mb=1000,
         runtime=5,
     params:
-        specimens=SPECIMENS,
-        measured=canonical(measured_stiffness_files()),
-        pressure_range=CFG["specimens"]["pressure_range"],
+        **rule_params("contact_specimens"),
     script:
         "../scripts/contact_specimens.py"

@@ -15,7 +15,7 @@ rule database:
         table2="results/validation/table2.csv",
         specimens="results/validation/contact_specimens.csv",
         sensitivity="results/maps/sobol.nc",
-        code=package_sources("database"),
+        code=script_code("database"),
     output:
         "results/roughgear.sqlite",
     log:

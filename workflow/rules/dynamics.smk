@@ -1,23 +1,12 @@
 # Stage 5: 6-DOF gear dynamics with force-dependent mesh stiffness (paper Eqs. 13-16).
 
-DYNAMICS_CODE = package_sources(
-    "interpolate",
-    "config",
-    "stages/dynamics",
-    "dynamics/__init__",
-    "dynamics/model",
-    "dynamics/integrator",
-    "dynamics/signals",
-    "gear/geometry",
-)
-
 
 # One job per surface and seed runs every operating point: each run takes milliseconds,
 # so one job per point would be dominated by interpreter start-up (about 1 s a job).
 rule dynamics:
     input:
         mesh="results/mesh/{surface}/seed{seed}.nc",
-        code=DYNAMICS_CODE,
+        code=script_code("dynamics"),
     output:
         expand(
             "results/dynamics/{{surface}}/seed{{seed}}/{operating_point}.nc",
@@ -34,7 +23,7 @@ rule dynamics:
         mem_mb=1500,
         runtime=10,
     params:
-        dynamics=dynamics_parameters(),
+        **rule_params("dynamics"),
     script:
         "../scripts/dynamics.py"
 
@@ -42,7 +31,7 @@ rule dynamics:
 rule dynamics_summary:
     input:
         runs=dynamics_targets(),
-        code=DYNAMICS_CODE,
+        code=script_code("dynamics_summary"),
     output:
         "results/dynamics/summary.nc",
     log:

@@ -5,8 +5,8 @@ rule contact_figures:
     input:
         summaries=expand("results/contact/{surface}/summary.nc", surface=SPECIMENS),
         catalogues=expand("results/asperities/{surface}/seed0.nc", surface=SPECIMENS),
-        measured=list(measured_stiffness_files().values()),
-        code=package_sources("plotting", "stages/contact"),
+        measured=list(slices.measured_stiffness_files(CFG).values()),
+        code=script_code("contact_figures"),
     output:
         fig09=report(
             FIGURES["fig09"],
@@ -34,10 +34,7 @@ rule contact_figures:
         mem_mb=1000,
         runtime=5,
     params:
-        specimens=SPECIMENS,
-        measured=canonical(measured_stiffness_files()),
-        pressure_range=CFG["specimens"]["pressure_range"],
-        level_fraction=CFG["asperities"]["figure_level_fraction"],
+        **rule_params("contact_figures"),
     script:
         "../scripts/contact_figures.py"
 
@@ -45,7 +42,7 @@ rule contact_figures:
 rule grade_contact_figure:
     input:
         summaries=expand("results/contact/{surface}/summary.nc", surface=GRADES),
-        code=package_sources("plotting"),
+        code=script_code("grade_contact_figure"),
     output:
         report(
             FIGURES["grades_contact"],
@@ -63,7 +60,7 @@ rule grade_contact_figure:
         mem_mb=1000,
         runtime=5,
     params:
-        grades=GRADES,
+        **rule_params("grade_contact_figure"),
     script:
         "../scripts/grade_contact_figure.py"
 
@@ -71,7 +68,7 @@ rule grade_contact_figure:
 rule fig14:
     input:
         quasi_static=expand("results/mesh/{surface}/quasi_static.nc", surface=GRADES),
-        code=package_sources("plotting"),
+        code=script_code("fig14"),
     output:
         report(
             FIGURES["fig14"],
@@ -89,7 +86,7 @@ rule fig14:
         mem_mb=1000,
         runtime=5,
     params:
-        grades=GRADES,
+        **rule_params("fig14"),
     script:
         "../scripts/fig14.py"
 
@@ -101,7 +98,7 @@ rule dynamics_figures:
             f"results/dynamics/{name}/seed0/{CFG['dynamics']['figure_operating_point']}.nc"
             for name in GRADES
         ],
-        code=package_sources("plotting"),
+        code=script_code("dynamics_figures"),
     output:
         fig15=report(
             FIGURES["fig15"],
@@ -139,9 +136,7 @@ rule dynamics_figures:
         mem_mb=1500,
         runtime=5,
     params:
-        grades=GRADES,
-        harmonics=CFG["dynamics"]["harmonics"],
-        mesh_periods=CFG["dynamics"]["figure_mesh_periods"],
+        **rule_params("dynamics_figures"),
     script:
         "../scripts/dynamics_figures.py"
 
@@ -151,7 +146,7 @@ rule map_figures:
         fig20="results/maps/fig20.nc",
         fig21="results/maps/fig21.nc",
         fig22="results/maps/fig22.nc",
-        code=package_sources("plotting"),
+        code=script_code("map_figures"),
     output:
         fig20=report(
             FIGURES["fig20"],

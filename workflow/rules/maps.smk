@@ -1,31 +1,10 @@
 # Sensitivity maps (paper Sec. 4, Figs. 20-22): one job per (D, seed) covers every G of the
 # grid, since surfaces that differ only in G are scaled copies (one catalogue serves them).
 
-MAPS_CODE = package_sources(
-    "interpolate",
-    "config",
-    "surface",
-    "asperity",
-    "mesh",
-    "contact/laws",
-    "contact/proposed",
-    "contact/traditional",
-    "stages/surfaces",
-    "stages/contact",
-    "stages/mesh",
-    "stages/dynamics",
-    "stages/maps",
-    "dynamics/model",
-    "dynamics/integrator",
-    "dynamics/signals",
-    "gear/geometry",
-    "gear/tooth_stiffness",
-)
-
 
 rule map_part:
     input:
-        code=MAPS_CODE,
+        code=script_code("map_part"),
     output:
         "results/maps/parts/D{dimension}/seed{seed}.nc",
     log:
@@ -39,7 +18,7 @@ rule map_part:
         mem_mb=2000,
         runtime=30,
     params:
-        maps=map_parameters(),
+        **rule_params("map_part"),
     script:
         "../scripts/map_part.py"
 
@@ -47,7 +26,7 @@ rule map_part:
 rule maps:
     input:
         parts=map_part_targets(),
-        code=MAPS_CODE,
+        code=script_code("maps"),
     output:
         fig20="results/maps/fig20.nc",
         fig21="results/maps/fig21.nc",
@@ -65,7 +44,6 @@ rule maps:
         mem_mb=2000,
         runtime=10,
     params:
-        maps=canonical(CFG["maps"]),
-        surface=canonical(map_surface_parameters(CFG)),
+        **rule_params("maps"),
     script:
         "../scripts/maps.py"

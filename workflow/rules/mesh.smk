@@ -1,21 +1,10 @@
 # Stage 4: force-dependent mesh stiffness tables (paper Eqs. 11-12) of the configured gear pair.
 
-MESH_CODE = package_sources(
-    "interpolate",
-    "config",
-    "mesh",
-    "stages/mesh",
-    "gear/__init__",
-    "gear/geometry",
-    "gear/tooth_stiffness",
-    "gear/iso6336",
-)
-
 
 rule mesh:
     input:
         contact="results/contact/{surface}/seed{seed}.nc",
-        code=MESH_CODE,
+        code=script_code("mesh"),
     output:
         "results/mesh/{surface}/seed{seed}.nc",
     log:
@@ -29,7 +18,7 @@ rule mesh:
         mem_mb=2000,
         runtime=10,
     params:
-        mesh=lambda wc: mesh_parameters(wc.surface),
+        **rule_params("mesh"),
     script:
         "../scripts/mesh.py"
 
@@ -37,7 +26,7 @@ rule mesh:
 rule quasi_static:
     input:
         tables=seeds_of("results/mesh/{surface}/seed{seed}.nc"),
-        code=MESH_CODE,
+        code=script_code("quasi_static"),
     output:
         "results/mesh/{surface}/quasi_static.nc",
     log:
@@ -51,6 +40,6 @@ rule quasi_static:
         mem_mb=1000,
         runtime=5,
     params:
-        torques=operating_torques(CFG),
+        **rule_params("quasi_static"),
     script:
         "../scripts/quasi_static.py"

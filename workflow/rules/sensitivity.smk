@@ -6,43 +6,14 @@ from roughgear.stages.sensitivity import batch_count
 
 SENSITIVITY_BATCHES = batch_count(CFG["sensitivity"])
 
-SENSITIVITY_CODE = package_sources("sensitivity", "stages/sensitivity")
-
-# keys that shape the designs (the bootstrap keys only affect the gather)
-SENSITIVITY_DESIGN = canonical(
-    {
-        key: CFG["sensitivity"][key]
-        for key in ("base_samples", "morris", "seed", "bounds")
-    }
-)
-
 
 wildcard_constraints:
     batch=r"\d+",
 
 
-# config slice of the model runs: the map surfaces and every stage option they use
-SENSITIVITY_MODEL = canonical(
-    {
-        "surface_params": map_surface_parameters(CFG),
-        "base_seed": CFG["base_seed"],
-        "eq5_factor": CFG["asperities"]["eq5_factor"],
-        "material": material_parameters(CFG, CFG["contact"]["material"]),
-        "contact": {
-            key: value
-            for key, value in CFG["contact"].items()
-            if key != "summary_loads"  # only the ensemble summary uses it
-        },
-        "gear": CFG["gear"],
-        "mesh_params": CFG["mesh"],
-        "dynamics": dynamics_options(),
-    }
-)
-
-
 rule sensitivity_samples:
     input:
-        code=SENSITIVITY_CODE,
+        code=script_code("sensitivity_samples"),
     output:
         "results/maps/sensitivity/samples.nc",
     log:
@@ -56,7 +27,7 @@ rule sensitivity_samples:
         mem_mb=1000,
         runtime=5,
     params:
-        settings=SENSITIVITY_DESIGN,
+        **rule_params("sensitivity_samples"),
     script:
         "../scripts/sensitivity_samples.py"
 
@@ -64,7 +35,7 @@ rule sensitivity_samples:
 rule sensitivity_batch:
     input:
         samples="results/maps/sensitivity/samples.nc",
-        code=SENSITIVITY_CODE + MAPS_CODE,
+        code=script_code("sensitivity_batch"),
     output:
         "results/maps/sensitivity/batch{batch}.nc",
     log:
@@ -78,9 +49,7 @@ rule sensitivity_batch:
         mem_mb=2000,
         runtime=60,
     params:
-        batch_size=CFG["sensitivity"]["batch_size"],
-        seed=CFG["sensitivity"]["realisation_seed"],
-        model=SENSITIVITY_MODEL,
+        **rule_params("sensitivity_batch"),
     script:
         "../scripts/sensitivity_batch.py"
 
@@ -93,7 +62,7 @@ rule sobol:
             batch=range(SENSITIVITY_BATCHES),
         ),
         one_at_a_time="results/validation/sensitivity.csv",
-        code=SENSITIVITY_CODE,
+        code=script_code("sobol"),
     output:
         sobol="results/maps/sobol.nc",
         ranking=report(
@@ -112,7 +81,7 @@ rule sobol:
         mem_mb=1000,
         runtime=10,
     params:
-        settings=canonical(CFG["sensitivity"]),
+        **rule_params("sobol"),
     script:
         "../scripts/sobol.py"
 
@@ -121,7 +90,7 @@ rule sobol_figure:
     input:
         sobol="results/maps/sobol.nc",
         ranking="results/validation/sensitivity_ranking.csv",
-        code=package_sources("plotting"),
+        code=script_code("sobol_figure"),
     output:
         report(
             "results/figures/sobol_indices.png",

@@ -4,11 +4,7 @@
 
 rule surface:
     input:
-        code=lambda wc: package_sources(
-            "surface",
-            "stages/surfaces",
-            *(["topography"] if wc.surface in MEASURED else []),
-        ),
+        code=script_code("surface"),
         topography=topography_file,
     output:
         "results/surfaces/{surface}/seed{seed}.nc",
@@ -24,7 +20,6 @@ rule surface:
         + surface_parameters(CFG, wc.surface)["grid_points"] ** 2 * 40 // 1_000_000,
         runtime=5,
     params:
-        surface=lambda wc: surface_shape(wc.surface),
-        base_seed=CFG["base_seed"],
+        **rule_params("surface"),
     script:
         "../scripts/surface.py"

@@ -3,7 +3,7 @@
 
 rule table2:
     input:
-        code=package_sources("surface", "stages/surfaces", "stages/validation"),
+        code=script_code("table2"),
     output:
         "results/validation/table2.csv",
     log:
@@ -17,16 +17,6 @@ rule table2:
         mem_mb=1000,
         runtime=10,
     params:
-        surfaces=lambda wc: canonical(
-            {
-                name: {
-                    **surface_shape(name),
-                    "Ra_measured": CFG["surfaces"][name].get("Ra_measured"),
-                }
-                for name in SYNTHETIC
-            }
-        ),
-        realisations=CFG["validation"]["table2_realisations"],
-        base_seed=CFG["base_seed"],
+        **rule_params("table2"),
     script:
         "../scripts/table2.py"

@@ -18,12 +18,7 @@ if MEASURED_VIBRATION:
                     for path in files.values()
                 }
             ),
-            code=package_sources(
-                "vibration",
-                "stages/vibration",
-                "dynamics/signals",
-                "gear/geometry",
-            ),
+            code=script_code("vibration_comparison"),
         output:
             "results/validation/vibration.csv",
         log:
@@ -37,7 +32,7 @@ if MEASURED_VIBRATION:
             mem_mb=1000,
             runtime=5,
         params:
-            measured=canonical(MEASURED_VIBRATION),
+            **rule_params("vibration_comparison"),
         script:
             "../scripts/vibration_comparison.py"
 
@@ -45,9 +40,9 @@ if MEASURED_VIBRATION:
         input:
             summary="results/dynamics/summary.nc",
             comparison="results/validation/vibration.csv",
-            code=package_sources("plotting"),
+            code=script_code("vibration_figure"),
         output:
-            report(
+            report_if_made(
                 "results/figures/vibration_measured.png",
                 caption="../report/vibration_measured.rst",
                 category="Dynamics (paper Sec. 3.2)",

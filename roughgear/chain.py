@@ -1,0 +1,360 @@
+"""The whole model in one process: surface -> catalogue -> contact curve -> tables -> dynamics.
+
+The per-file stages run these steps as separate Snakemake jobs with a netCDF file between
+each; the sensitivity maps (paper Sec. 4, Figs. 20-22) and the global sensitivity analysis
+need thousands of points and run the same science in one process instead. This module is
+that chain, on domain objects only (no datasets, no config file):
+
+1. :func:`catalogue_of`: a W-M realisation (paper Eq. 1) and its asperity catalogue
+   (Algorithm 1);
+2. :func:`patch_curve`: the contact curve of the dynamics' contact model (Eq. 10, or the
+   traditional comparator of Eqs. 3 and 9 at the same loads);
+3. :func:`point_tables`: the force-dependent mesh tables (Eqs. 11-12);
+4. :func:`roughgear.dynamics.run.operating_point`: the 6-DOF dynamics (Eqs. 13-16) and
+   the record's metrics.
+
+The stage codecs call the same science (the dynamics stage
+:func:`roughgear.dynamics.run.operating_point`, the mesh stage
+:func:`roughgear.mesh.mesh_tables`), so a chain point and the per-file stages give the same
+numbers (``tests/test_chain.py``). :func:`map_part` and
+:func:`evaluate_rows` are the two studies built on the chain.
+
+:class:`ChainSettings` is what the chain needs of the config, resolved once: a study's
+settings come from one config slice (:func:`roughgear.slices.chain_slice`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from roughgear import asperity, mesh, surface
+from roughgear.contact.comparator import comparator_curve
+from roughgear.contact.laws import Material
+from roughgear.contact.proposed import approach_levels, proposed_curve
+from roughgear.dynamics import DynamicResult, PairForceTable
+from roughgear.dynamics.run import operating_point
+from roughgear.dynamics.signals import RecordMetrics
+from roughgear.gear.geometry import GearGeometry, GearPair, gear_geometry
+
+__all__ = [
+    "ChainSettings",
+    "catalogue_of",
+    "patch_curve",
+    "point_tables",
+    "pair_force_table",
+    "ChainPoint",
+    "point",
+    "MapPart",
+    "map_part",
+    "evaluate_rows",
+]
+
+
+@dataclass(frozen=True)
+class ChainSettings:
+    """The resolved inputs of the chain (every stage option a chain point uses).
+
+    Attributes
+    ----------
+    surface_params : mapping
+        Surface parameters without D3 and G3 (grid, L, M, gamma, L_s, Nyquist cap).
+    base_seed : int
+        Config ``base_seed`` (:func:`roughgear.surface.surface_rng`).
+    eq5_factor : int
+        Factor of Eq. 5.
+    material : Material
+        Contact material (E*, H, K).
+    contact : mapping
+        The ``contact`` section: ``levels``, ``first_approach_fraction``,
+        ``plastic_stiffness``, ``traditional`` (``variant``, ``elastic_stiffness``).
+    gear : mapping
+        The ``gear`` section (tooth shape, bores, masses, inertias).
+    geometry : GearGeometry
+        The gear pair's geometry (computed once).
+    youngs_modulus, poisson_ratio : float
+        Elastic constants of the gears, Pa and - .
+    mesh_options : roughgear.mesh.MeshOptions
+    dynamics : mapping
+        The ``dynamics`` options that change a simulation.
+    """
+
+    surface_params: Mapping[str, Any]
+    base_seed: int
+    eq5_factor: int
+    material: Material
+    contact: Mapping[str, Any]
+    gear: Mapping[str, Any]
+    geometry: GearGeometry
+    youngs_modulus: float
+    poisson_ratio: float
+    mesh_options: mesh.MeshOptions
+    dynamics: Mapping[str, Any]
+
+    @classmethod
+    def from_slice(cls, params: Mapping[str, Any]) -> ChainSettings:
+        """Settings from a chain config slice (:func:`roughgear.slices.chain_slice`).
+
+        Keys ``surface_params``, ``base_seed``, ``eq5_factor``, ``material`` (E, nu, H of
+        one material), ``contact``, ``gear``, ``mesh_params``, ``dynamics``; other keys
+        (a study's own grids) are ignored.
+        """
+        material = params["material"]
+        return cls(
+            surface_params=dict(params["surface_params"]), base_seed=int(params["base_seed"]),
+            eq5_factor=int(params["eq5_factor"]), material=Material.from_parameters(material),
+            contact=params["contact"], gear=params["gear"],
+            geometry=gear_geometry(GearPair.from_section(params["gear"])),
+            youngs_modulus=float(material["youngs_modulus"]),
+            poisson_ratio=float(material["poisson_ratio"]),
+            mesh_options=mesh.MeshOptions.from_parameters(params["mesh_params"]),
+            dynamics=params["dynamics"],
+        )
+
+    def spec(self, fractal_dimension: float, fractal_roughness: float) -> surface.SurfaceSpec:
+        """The surface spec of (D3, G3 in m) on the chain's grid."""
+        return surface.SurfaceSpec.from_parameters(dict(
+            self.surface_params, fractal_dimension=float(fractal_dimension),
+            fractal_roughness=float(fractal_roughness)))
+
+
+def catalogue_of(spec: surface.SurfaceSpec, base_seed: int, seed: int) -> asperity.AsperityCatalogue:
+    """Asperity catalogue (Algorithm 1) of realisation ``seed`` of ``spec`` (Eq. 1)."""
+    return asperity.build_catalogue(surface.surface_height(spec, base_seed, seed), spec.spacing)
+
+
+def patch_curve(catalogue: asperity.AsperityCatalogue, spec: surface.SurfaceSpec, *, model: str,
+                material: Material, contact: Mapping[str, Any],
+                eq5_factor: int) -> tuple[mesh.PatchCurve, float, float]:
+    """Contact curve of ``model`` on the generated patch, as stage 3 computes it.
+
+    The proposed curve (Eq. 10) over the contact stage's approach levels; for
+    ``model="traditional"`` the configured traditional variant at the same loads.
+
+    Returns
+    -------
+    curve : roughgear.mesh.PatchCurve
+        Load (N) and tangent stiffness (N/m).
+    nominal_area, patch_area : float
+        Both the generated patch, m^2.
+    """
+    flats = approach_levels(float(catalogue.height[0]), int(contact["levels"]),
+                            float(contact["first_approach_fraction"]))
+    curve = proposed_curve(catalogue, material, flats, eq5_factor=eq5_factor,
+                           plastic_stiffness=contact["plastic_stiffness"])
+    stiffness = curve.stiffness
+    if model == "traditional":
+        traditional = contact["traditional"]
+        stiffness, _ = comparator_curve(
+            traditional["variant"], curve.load, nominal_area=curve.nominal_area,
+            surface_dimension=spec.fractal_dimension, surface_roughness=spec.fractal_roughness,
+            sample_length=spec.sample_length, spacing=spec.spacing, gamma=spec.gamma,
+            material=material, plastic_stiffness=contact["plastic_stiffness"],
+            elastic_stiffness=traditional["elastic_stiffness"])
+    return mesh.PatchCurve(load=curve.load, stiffness=stiffness), curve.nominal_area, curve.patch_area
+
+
+def point_tables(catalogue: asperity.AsperityCatalogue, spec: surface.SurfaceSpec,
+                 settings: ChainSettings, model: str) -> mesh.MeshTables:
+    """Mesh tables of contact model ``model`` for one surface (stages 3 and 4)."""
+    curve, nominal_area, patch_area = patch_curve(
+        catalogue, spec, model=model, material=settings.material, contact=settings.contact,
+        eq5_factor=settings.eq5_factor)
+    return mesh.mesh_tables(
+        settings.geometry, {model: curve}, nominal_area=nominal_area, patch_area=patch_area,
+        youngs_modulus=settings.youngs_modulus, poisson_ratio=settings.poisson_ratio,
+        bore_radius_driving=float(settings.gear["bore_radius_driving"]),
+        bore_radius_driven=float(settings.gear["bore_radius_driven"]),
+        options=settings.mesh_options, sample_length=spec.sample_length, models=(model,))
+
+
+def pair_force_table(tables: mesh.MeshTables, model: str) -> PairForceTable:
+    """The pair force table F(s, delta) of ``model`` that drives the dynamics."""
+    index = tables.models.index(model)
+    return PairForceTable(position=tables.positions, deflection=tables.deflections,
+                          force=tables.pair_force[index])
+
+
+def _point_run(tables: mesh.MeshTables, settings: ChainSettings, model: str, torque: float,
+               speed_rpm: float, where: str) -> tuple[DynamicResult, RecordMetrics]:
+    return operating_point(
+        pair_force_table(tables, model), tables.forces, settings.geometry, gear=settings.gear,
+        dynamics=settings.dynamics, torque=torque, speed_rpm=speed_rpm,
+        contact_law_limit=tables.contact_law_limits.get(model, float("nan")), where=where)
+
+
+@dataclass(frozen=True)
+class ChainPoint:
+    """One point of the chain: its mesh tables, dynamic run and record metrics."""
+
+    tables: mesh.MeshTables
+    result: DynamicResult
+    metrics: RecordMetrics
+
+
+def point(settings: ChainSettings, *, fractal_dimension: float, fractal_roughness: float,
+          torque: float, speed_rpm: float, seed: int, model: str | None = None) -> ChainPoint:
+    """The whole chain at (D3, G3 in m) and (``torque`` N m, ``speed_rpm``) on realisation ``seed``.
+
+    ``model`` is the contact model of the tables and the dynamics (default the settings'
+    ``dynamics.contact_model``).
+    """
+    model = settings.dynamics["contact_model"] if model is None else model
+    spec = settings.spec(fractal_dimension, fractal_roughness)
+    tables = point_tables(catalogue_of(spec, settings.base_seed, seed), spec, settings, model)
+    result, metrics = _point_run(tables, settings, model, float(torque), float(speed_rpm),
+                                 f"chain point D = {fractal_dimension:g} G = {fractal_roughness:g} "
+                                 f"seed {seed} T = {torque:g} S = {speed_rpm:g}")
+    return ChainPoint(tables=tables, result=result, metrics=metrics)
+
+
+#: The scalar metrics of a map point, as :class:`RecordMetrics` names them.
+MAP_METRICS = ("rms_acceleration", "peak_to_peak_acceleration", "max_mesh_stiffness")
+
+
+@dataclass(frozen=True)
+class MapPart:
+    """Every map quantity of one fractal dimension and seed (paper Figs. 20-22).
+
+    Attributes
+    ----------
+    at_base : dict of str to ndarray, shape (G,)
+        :data:`MAP_METRICS` at the base operating point for each G of the grid.
+    torque_sweep, speed_sweep : dict of str to ndarray, shape (sweep, G)
+        The same over the torque and speed sweeps (NaN where no map needs the point).
+    trace_base : ndarray, shape (time,)
+        Tangent mesh stiffness of the base run at the base G, N/m (NaN-padded).
+    trace_torque, trace_speed : ndarray, shape (sweep, time)
+        The same over the sweeps at the base (D, G) (NaN at other D).
+    trace_roughness : ndarray, shape (G, time)
+        The same for every G at the base D (NaN at other D).
+    time : ndarray, shape (time,)
+        Time since the start of the record, s.
+    """
+
+    at_base: dict[str, NDArray[np.float64]]
+    torque_sweep: dict[str, NDArray[np.float64]]
+    speed_sweep: dict[str, NDArray[np.float64]]
+    trace_base: NDArray[np.float64]
+    trace_torque: NDArray[np.float64]
+    trace_speed: NDArray[np.float64]
+    trace_roughness: NDArray[np.float64]
+    time: NDArray[np.float64]
+
+
+def map_part(settings: ChainSettings, *, dimension: float, roughness: Sequence[float],
+             torques: Sequence[float], speeds: Sequence[float], base: Mapping[str, float],
+             seed: int, trace_periods: int) -> MapPart:
+    """The map runs of one fractal dimension and seed over every G of the grid.
+
+    Parameters
+    ----------
+    settings : ChainSettings
+    dimension : float
+        D3 of this part.
+    roughness : sequence of float
+        The G3 grid, m.
+    torques, speeds : sequence of float
+        The torque (N m) and speed (rpm) sweeps.
+    base : mapping
+        The base point: ``torque`` (N m), ``speed_rpm``, ``fractal_dimension``,
+        ``fractal_roughness`` (m).
+    seed : int
+        Realisation.
+    trace_periods : int
+        Mesh periods of the Fig. 20 traces (at the base speed).
+
+    Returns
+    -------
+    MapPart
+
+    Notes
+    -----
+    At fixed D3, seed and grid, Eq. 1 surfaces that differ only in G3 are scaled copies
+    (z proportional to G3^(D3-2)), so one catalogue serves every G
+    (:meth:`roughgear.asperity.AsperityCatalogue.scaled`). Runs made: the base operating
+    point at every G (Figs. 21e, 22); the torque and speed sweeps at the base G (every D)
+    and at the base D (every G) (Figs. 21a-d); the traces of Fig. 20 at the base D.
+    """
+    roughness = np.asarray(roughness, dtype=np.float64)
+    torques = np.asarray(torques, dtype=np.float64)
+    speeds = np.asarray(speeds, dtype=np.float64)
+    is_base_dimension = bool(np.isclose(dimension, base["fractal_dimension"]))
+    base_g = int(np.argmin(np.abs(np.log(roughness / base["fractal_roughness"]))))
+    catalogue0 = catalogue_of(settings.spec(dimension, roughness[0]), settings.base_seed, seed)
+    n_g = roughness.size
+    at_base = {m: np.full(n_g, np.nan) for m in MAP_METRICS}
+    sweeps = {axis: {m: np.full((len(values), n_g), np.nan) for m in MAP_METRICS}
+              for axis, values in (("torque", torques), ("speed", speeds))}
+    f_base = float(settings.gear["teeth_driving"]) * float(base["speed_rpm"]) / 60.0
+    rate = float(settings.dynamics["output_rate"])
+    n_trace = int(round(int(trace_periods) / f_base * rate))
+    traces = {"torque": np.full((torques.size, n_trace), np.nan),
+              "speed": np.full((speeds.size, n_trace), np.nan)}
+    trace_g = np.full((n_g, n_trace), np.nan)
+    trace_base = np.full(n_trace, np.nan)
+    model = settings.dynamics["contact_model"]
+    for j, g in enumerate(roughness):
+        spec = settings.spec(dimension, g)
+        catalogue = catalogue0.scaled((g / roughness[0]) ** (dimension - 2.0))
+        tables = point_tables(catalogue, spec, settings, model)
+        result, metrics = _point_run(tables, settings, model, base["torque"], base["speed_rpm"],
+                                     f"map D = {dimension:g} G = {g:g} seed {seed}")
+        for m in MAP_METRICS:
+            at_base[m][j] = getattr(metrics, m)
+        if j == base_g:
+            trace_base = _trace(result, n_trace)
+        if is_base_dimension:
+            trace_g[j] = _trace(result, n_trace)
+        if not (j == base_g or is_base_dimension):
+            continue
+        for axis, values in (("torque", torques), ("speed", speeds)):
+            for i, value in enumerate(values):
+                torque = value if axis == "torque" else base["torque"]
+                speed = value if axis == "speed" else base["speed_rpm"]
+                out, sweep_metrics = _point_run(
+                    tables, settings, model, torque, speed,
+                    f"map D = {dimension:g} G = {g:g} seed {seed} T = {torque:g} S = {speed:g}")
+                for m in MAP_METRICS:
+                    sweeps[axis][m][i, j] = getattr(sweep_metrics, m)
+                if j == base_g and is_base_dimension:
+                    traces[axis][i] = _trace(out, n_trace)
+    return MapPart(at_base=at_base, torque_sweep=sweeps["torque"], speed_sweep=sweeps["speed"],
+                   trace_base=trace_base, trace_torque=traces["torque"],
+                   trace_speed=traces["speed"], trace_roughness=trace_g,
+                   time=np.arange(n_trace) / rate)
+
+
+def _trace(result: DynamicResult, n: int) -> NDArray[np.float64]:
+    values = result.mesh_stiffness[:n]
+    out = np.full(n, np.nan)
+    out[: values.size] = values
+    return out
+
+
+def evaluate_rows(settings: ChainSettings, *, torque: Sequence[float], speed_rpm: Sequence[float],
+                  fractal_dimension: Sequence[float], fractal_roughness: Sequence[float],
+                  seed: int) -> dict[str, NDArray[np.float64]]:
+    """Maximum mesh stiffness (N/m) and RMS acceleration (m/s^2) of each design row.
+
+    Row i is the chain at (torque[i] N m, speed_rpm[i], fractal_dimension[i],
+    fractal_roughness[i] m), every row on realisation ``seed`` (common random numbers).
+
+    Returns
+    -------
+    dict
+        ``max_mesh_stiffness`` and ``rms_acceleration``, arrays over the rows.
+    """
+    n = len(torque)
+    out = {"max_mesh_stiffness": np.empty(n), "rms_acceleration": np.empty(n)}
+    for i in range(n):
+        metrics = point(settings, fractal_dimension=fractal_dimension[i],
+                        fractal_roughness=fractal_roughness[i], torque=torque[i],
+                        speed_rpm=speed_rpm[i], seed=seed).metrics
+        out["max_mesh_stiffness"][i] = metrics.max_mesh_stiffness
+        out["rms_acceleration"][i] = metrics.rms_acceleration
+    return out

@@ -1,0 +1,116 @@
+"""The package modules a workflow script runs: the transitive closure of its imports.
+
+Snakemake does not track imported code, so a rule lists the roughgear source files its
+script imports as inputs: an edited module then reruns exactly the rules that can run it.
+The list is derived here from the import statements (an AST walk), never kept by hand.
+
+Every ``import`` and ``from ... import`` in a file counts, including those inside functions
+(lazy imports run too), and importing ``roughgear.a.b`` also runs the packages
+``roughgear/__init__.py`` and ``roughgear/a/__init__.py``. ``from roughgear.a import b``
+counts ``roughgear.a.b`` when that is a module. Relative imports are resolved against the
+importing module. The closure is an over-approximation (a lazy import on a branch a job
+does not take still counts): a superfluous rerun is safe, a missing one leaves a stale file.
+"""
+
+from __future__ import annotations
+
+import ast
+import functools
+from collections.abc import Iterable
+from pathlib import Path
+
+__all__ = ["module_file", "imported_modules", "module_closure", "script_sources"]
+
+PACKAGE = "roughgear"
+
+
+def module_file(module: str, root: Path) -> Path | None:
+    """The file of ``module`` (dotted name in the package) under ``root``, or None.
+
+    ``root`` is the directory that holds the ``roughgear`` package directory.
+    """
+    base = root.joinpath(*module.split("."))
+    for candidate in (base.with_suffix(".py"), base / "__init__.py"):
+        if candidate.is_file():
+            return candidate
+    return None
+
+
+def _package_chain(module: str) -> list[str]:
+    parts = module.split(".")
+    return [".".join(parts[:i]) for i in range(1, len(parts) + 1)]
+
+
+def imported_modules(path: Path, root: Path, module: str | None = None) -> set[str]:
+    """Package modules ``path`` imports directly (with the packages they sit in).
+
+    Parameters
+    ----------
+    path : Path
+        A Python file (a package module or a workflow script).
+    root : Path
+        Directory that holds the ``roughgear`` package directory.
+    module : str, optional
+        Dotted name of ``path`` when it is a package module (resolves relative imports).
+    """
+    tree = ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
+    found: set[str] = set()
+    for node in ast.walk(tree):
+        names: list[str] = []
+        if isinstance(node, ast.Import):
+            names = [alias.name for alias in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level and module:
+                is_package = path.name == "__init__.py"
+                anchor = module.split(".")[: len(module.split(".")) - node.level + is_package]
+                base = ".".join(anchor + ([base] if base else []))
+            names = [base] + [f"{base}.{alias.name}" for alias in node.names]
+        for name in names:
+            if name.split(".")[0] != PACKAGE:
+                continue
+            for prefix in _package_chain(name):
+                if module_file(prefix, root) is not None:
+                    found.add(prefix)
+    return found
+
+
+@functools.lru_cache(maxsize=None)
+def _closure(entries: tuple[str, ...], root: Path) -> tuple[str, ...]:
+    seen: set[str] = set()
+    todo = list(entries)
+    while todo:
+        name = todo.pop()
+        if name in seen:
+            continue
+        seen.add(name)
+        path = module_file(name, root)
+        if path is not None:
+            todo.extend(imported_modules(path, root, name) - seen)
+    return tuple(sorted(seen))
+
+
+def module_closure(modules: Iterable[str], root: Path) -> list[str]:
+    """Every package module the given modules import, transitively, themselves included."""
+    return list(_closure(tuple(sorted(set(modules))), Path(root)))
+
+
+def script_sources(script: str | Path, root: str | Path) -> list[str]:
+    """Source files (relative to ``root``) of every package module ``script`` runs.
+
+    Parameters
+    ----------
+    script : str or Path
+        A workflow script (``workflow/scripts/<rule>.py``).
+    root : str or Path
+        The project root (the directory holding ``roughgear/``).
+
+    Returns
+    -------
+    list of str
+        Sorted paths such as ``roughgear/mesh.py``, relative to ``root``.
+    """
+    root = Path(root)
+    modules = module_closure(imported_modules(Path(script), root), root)
+    files = {module_file(name, root) for name in modules}
+    return sorted(str(path.relative_to(root)) for path in files if path is not None)

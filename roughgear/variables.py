@@ -1,0 +1,596 @@
+"""The catalogue of output variables: units, long name and meaning of everything written.
+
+One sub-catalogue per kind of netCDF file the pipeline writes (:data:`OUTPUT_FILES`, keyed
+by a short kind name such as ``"mesh"``), each with the file's path pattern (as
+``docs/results.md`` heads its section), its data variables and its coordinates. A stage
+builds its dataset from plain ``(dims, values)`` and calls :func:`describe`, which puts
+each variable's attributes from here: ``units``, ``long_name`` and, for a few, further
+attributes such as ``valid_nan`` (read by :func:`roughgear.io.check_finite`), always in
+that order. ``tests/test_variables.py`` checks that ``docs/results.md`` lists exactly these
+variables with these units.
+
+A quantity that several files share is one :class:`Variable` (``_REALISATION``,
+``_TORQUE``, the mesh tables' coordinates, ...). A name that means something else in
+another file has its own entry in that file's sub-catalogue: ``x``, ``y``, ``height``
+(surface node, measured surface, asperity peak); ``load``, ``stiffness``, ``real_area``,
+``level`` (contact curve, its seed ensemble, BEM solution); ``flat_height`` (asperity
+catalogue, contact sweep); ``mesh_stiffness``, ``pairs_in_contact`` (mesh table, dynamic
+run); ``time`` (dynamic run, map trace); ``rms_acceleration``,
+``peak_to_peak_acceleration``, ``max_mesh_stiffness`` (dynamic run, map part, sensitivity
+batch); ``torque``, ``speed``, ``fractal_dimension``, ``fractal_roughness`` (maps,
+sensitivity design). The dynamics summary holds the runs' variables with ``valid_nan``
+added, since a run missing from the study is NaN there.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field, replace
+from types import MappingProxyType
+
+import xarray as xr
+
+__all__ = ["Variable", "OutputFile", "OUTPUT_FILES", "variable", "describe"]
+
+
+@dataclass(frozen=True)
+class Variable:
+    """One output quantity: the attributes written with it and what it means.
+
+    Parameters
+    ----------
+    units : str
+        UDUNITS string written as ``units`` (``"1"`` for counts, indices, ratios, labels).
+    long_name : str
+        Written as ``long_name``.
+    description : str
+        What the values are, for readers of the catalogue (not written to the files).
+    extra : mapping of str to str
+        Further attributes, written after ``units`` and ``long_name`` in this order.
+    """
+
+    units: str
+    long_name: str
+    description: str
+    extra: Mapping[str, str] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "extra", MappingProxyType(dict(self.extra)))
+
+    def attrs(self) -> dict[str, str]:
+        """The attributes to write, in the order they are written."""
+        return {"units": self.units, "long_name": self.long_name, **self.extra}
+
+
+@dataclass(frozen=True)
+class OutputFile:
+    """The variables and coordinates of one kind of output file.
+
+    Parameters
+    ----------
+    path : str
+        Path pattern under the working directory, with the rule's wildcards.
+    data_vars, coords : mapping of str to Variable
+        Every data variable and every coordinate the file holds.
+    """
+
+    path: str
+    data_vars: Mapping[str, Variable]
+    coords: Mapping[str, Variable]
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "data_vars", MappingProxyType(dict(self.data_vars)))
+        object.__setattr__(self, "coords", MappingProxyType(dict(self.coords)))
+
+
+# attribute sets that several variables carry
+_NAN = {"valid_nan": "yes"}
+_NOT_TOUCHED = {"valid_nan": "yes", "comment": "NaN where the flat does not touch the asperity"}
+_PROPOSED_ONLY = " (proposed model; NaN: not defined for the traditional one)"
+
+
+def _pick(variables: Mapping[str, Variable], names: Iterable[str]) -> dict[str, Variable]:
+    return {name: variables[name] for name in names}
+
+
+def _nan_allowed(variable: Variable, description: str) -> Variable:
+    """``variable`` with ``valid_nan = "yes"`` added (a gather that pads missing runs)."""
+    return replace(variable, description=description, extra={**variable.extra, **_NAN})
+
+
+def _over_seeds(name: str, variable: Variable) -> dict[str, Variable]:
+    """``<name>_seeds`` (per seed), ``<name>`` (mean) and ``<name>_sd`` of a map quantity."""
+    return {
+        f"{name}_seeds": replace(variable, description=f"{variable.description}, per seed"),
+        name: replace(variable, description=f"{variable.description}, mean over seeds"),
+        f"{name}_sd": replace(
+            variable, long_name=f"standard deviation over seeds of {variable.long_name}",
+            description=f"{variable.description}, sample standard deviation over seeds (ddof 1; "
+                        "0 for one seed)"),
+    }
+
+
+# --- shared quantities --------------------------------------------------------------------
+
+_REALISATION = Variable("1", "realisation", "seed index of the surface realisation")
+_TORQUE = Variable("N m", "driving torque", "torque on the driving gear")
+_SPEED = Variable("rpm", "driving speed", "speed of the driving gear")
+_CONTACT_MODEL = Variable("1", "contact model", "contact model of the curve: proposed, traditional")
+_CONTACT_LOAD = Variable("N", "normal load on the nominal area",
+                         "normal load of the rough contact, scaled to the nominal area")
+_APPROACH = Variable("m", "approach of the flat from first contact, A_1 - d",
+                     "approach of the rigid flat, the highest peak A_1 minus its height d")
+_FLAT_HEIGHT = Variable("m", "height d of the flat above the mean plane",
+                        "height d of the rigid flat at the contact stage's flat position")
+_GRID_X = Variable("m", "position along x", "node coordinate along x, 0 .. L")
+_GRID_Y = Variable("m", "position along y", "node coordinate along y, 0 .. L")
+_TRACE = Variable("N m-1", "tangent mesh stiffness of the dynamic run",
+                  "dynamic tangent mesh stiffness over maps.fig20_mesh_periods mesh periods of the "
+                  "base speed", _NAN)
+
+# --- stage 1: surfaces ----------------------------------------------------------------------
+
+_SURFACE = OutputFile(
+    "results/surfaces/{surface}/seed{seed}.nc",
+    data_vars={"height": Variable("m", "height above the mean plane",
+                                  "W-M surface height, paper Eq. 1")},
+    coords={"x": _GRID_X, "y": _GRID_Y},
+)
+_MEASURED_SURFACE = replace(_SURFACE, data_vars={"height": Variable(
+    "m", "measured height above the mean plane",
+    "height of the scan on the asperity stage's grid, detrended to a zero mean plane")})
+
+# --- stage 2: asperity catalogue ----------------------------------------------------------
+
+_ASPERITIES = OutputFile(
+    "results/asperities/{surface}/seed{seed}.nc",
+    data_vars={
+        "x": Variable("m", "peak position along x", "x of the asperity's peak node"),
+        "y": Variable("m", "peak position along y", "y of the asperity's peak node"),
+        "height": Variable("m", "peak height A_i above the mean plane",
+                           "peak height A_i, asperities ordered highest first"),
+        "row": Variable("1", "grid row (y index) of the peak", "grid index of the peak along y"),
+        "col": Variable("1", "grid column (x index) of the peak",
+                        "grid index of the peak along x"),
+        "basin_size": Variable("1", "nodes in the steepest-ascent basin",
+                               "length of the asperity's basin in node_height (CF contiguous "
+                               "ragged array)", {"sample_dimension": "node"}),
+        "basin_start": Variable("1", "offset of the basin in node_height",
+                                "index of the basin's first node in node_height"),
+        "node_height": Variable(
+            "m", "height of basin nodes above the mean plane, grouped by asperity (grid order "
+                 "within a basin)",
+            "heights of all basin nodes, basin after basin"),
+        "flat_height": Variable("m", "height d of the rigid flat above the mean plane",
+                                "flat height d of each catalogue level"),
+        "truncated_node_count": Variable("1", "basin nodes above the flat, M_ri",
+                                         "M_ri, basin nodes above the flat at height d"),
+        "truncated_area": Variable("m2", "truncated area M_ri dx dy",
+                                   "truncated area of the asperity at the flat, M_ri dx dy"),
+        "truncated_radius": Variable("m", "truncated radius r_t,i (Eq. 6)",
+                                     "r_t,i of the truncated area, paper Eq. 6"),
+        "base_diameter": Variable("m", "base diameter l_i (Eq. 5)",
+                                  "l_i, paper Eq. 5; NaN where not truncated", _NOT_TOUCHED),
+        "asperity_fractal_roughness": Variable(
+            "m", "fractal roughness G_i of the asperity (Eq. 5)",
+            "G_i, paper Eq. 5; NaN where not truncated", _NOT_TOUCHED),
+        "frequency_index": Variable("1", "frequency index n_i = -ln(l_i)/ln(gamma) (Eq. 5)",
+                                    "n_i, paper Eq. 5; NaN where not truncated", _NOT_TOUCHED),
+    },
+    coords={"level_fraction": Variable("1", "flat height / highest peak height",
+                                       "catalogue level: d as a fraction of A_1")},
+)
+
+# --- stage 3: contact curves ----------------------------------------------------------------
+
+_CONTACT = OutputFile(
+    "results/contact/{surface}/seed{seed}.nc",
+    data_vars={
+        "load": replace(_CONTACT_LOAD, description="normal load at each flat position, the "
+                                                   "same loads for both models (proposed sweep)"),
+        "stiffness": Variable(
+            "N m-1", "normal contact stiffness (proposed: analytic sum of Eq. 10)",
+            "proposed: analytic sum of Eq. 10; traditional: at the same load (NaN beyond its "
+            "range)", _NAN),
+        "stiffness_numeric": Variable("N m-1", "dP/d(approach) of the swept proposed curve",
+                                      "numerical derivative of the proposed sweep (NaN for "
+                                      "traditional)", _NAN),
+        "real_area": Variable("m2", "real contact area", "real contact area on the nominal area",
+                              _NAN),
+        "approach": _APPROACH,
+        "flat_height": _FLAT_HEIGHT,
+        "stiffness_traditional_variants": Variable(
+            "N m-1", "stiffness of each traditional variant at the proposed loads",
+            "stiffness of every traditional variant (T1, T2_literal, T2_per_level)", _NAN),
+        "n_contacts": Variable("1", "truncated asperities in contact" + _PROPOSED_ONLY,
+                               "truncated asperities in contact, all regimes of Eq. 8", _NAN),
+        "n_elastic": Variable("1", "asperities in the elastic regime" + _PROPOSED_ONLY,
+                              "asperities in the elastic regime of Eq. 8", _NAN),
+        "n_elastoplastic_1": Variable(
+            "1", "asperities in the first elastic-plastic regime" + _PROPOSED_ONLY,
+            "asperities in the first elastic-plastic regime of Eq. 8", _NAN),
+        "n_elastoplastic_2": Variable(
+            "1", "asperities in the second elastic-plastic regime" + _PROPOSED_ONLY,
+            "asperities in the second elastic-plastic regime of Eq. 8", _NAN),
+        "n_plastic": Variable("1", "asperities in the fully plastic regime" + _PROPOSED_ONLY,
+                              "asperities in the fully plastic regime of Eq. 8", _NAN),
+    },
+    coords={
+        "model": _CONTACT_MODEL,
+        "level": Variable("1", "index of the flat position",
+                          "flat position of the sweep, in order of increasing approach"),
+        "variant": Variable("1", "traditional model variant (reference C.2, C.3)",
+                            "traditional variant: T1, T2_literal, T2_per_level"),
+    },
+)
+
+_CONTACT_SUMMARY = OutputFile(
+    "results/contact/{surface}/summary.nc",
+    data_vars={
+        f"{name}{suffix}": Variable(units, long_name.format(name.replace("_", " ")),
+                                    f"{description} ({name.replace('_', ' ')})", _NAN)
+        for name, units in (("stiffness", "N m-1"), ("real_area", "m2"))
+        for suffix, long_name, description in (
+            ("", "{} of each seed on the common load grid", "per seed, interpolated in log-log"),
+            ("_mean", "mean {} over seeds", "mean over seeds"),
+            ("_sd", "standard deviation of {} over seeds", "sample standard deviation over seeds"))
+    },
+    coords={"seed": _REALISATION, "model": _CONTACT_MODEL,
+            "load": replace(_CONTACT_LOAD, description="common log-spaced load grid of the seeds")},
+)
+
+_CONTACT_BEM = OutputFile(
+    "results/contact/{surface}/seed{seed}_bem.nc",
+    data_vars={
+        "load": Variable("N", "normal load on the nominal area (BEM)",
+                         "normal load of the FFT-BEM solution, scaled to the nominal area"),
+        "stiffness": Variable(
+            "N m-1", "normal contact stiffness dP/d(approach), centred difference of the BEM load",
+            "dP/d(approach) of the BEM, centred difference of half-width stiffness_step"),
+        "real_area": Variable("m2", "real contact area (nodes carrying pressure, BEM)",
+                              "nodes carrying pressure times the cell area"),
+        "plastic_area": Variable("m2", "contact area at the hardness cap (BEM)",
+                                 "nodes at the hardness cap (0 when bem.plasticity is false)"),
+        "approach": _APPROACH,
+        "flat_height": _FLAT_HEIGHT,
+        "stiffness_step": Variable("m", "half-width of the centred stiffness difference",
+                                   "half-width h of the stiffness difference"),
+        "iterations": Variable("1", "constrained conjugate-gradient iterations of the solve at d",
+                               "solver iterations at d"),
+    },
+    coords={"level": Variable("1", "index of the flat position in the contact stage's sweep",
+                              "the contact stage's level index that was solved")},
+)
+
+# --- stage 4: mesh stiffness tables ---------------------------------------------------------
+
+_MESH_DATA = {
+    "pair_force": Variable("N", "force of one tooth pair at a given pair deflection",
+                           "force of one pair at a given deflection (the dynamics table)"),
+    "pair_deflection": Variable("m", "deflection of one tooth pair under a given pair force",
+                                "deflection of one pair under a given force"),
+    "pair_tangent_stiffness": Variable(
+        "N m-1", "tangent stiffness dF/d(delta) of one tooth pair (Eq. 12)",
+        "dF/d(delta) of one pair, paper Eq. 12"),
+    "pair_contact_stiffness": Variable(
+        "N m-1", "contact stiffness of one tooth pair, all slices (Eq. 11)",
+        "contact stiffness of one pair, sum over its slices, paper Eq. 11"),
+    "mesh_deflection": Variable(
+        "m", "common approach of the pairs in mesh (static transmission error)",
+        "common approach of the pairs in contact (loaded static transmission error)"),
+    "mesh_stiffness": Variable("N m-1", "tangent mesh stiffness, sum over pairs of dF/d(delta)",
+                               "tangent mesh stiffness, sum over the pairs in contact"),
+    "mesh_secant_stiffness": Variable("N m-1", "secant mesh stiffness, mesh force / deflection",
+                                      "mesh force / mesh deflection"),
+    "mesh_contact_stiffness": Variable(
+        "N m-1", "contact stiffness of the gear pair, sum over pairs in mesh",
+        "contact stiffness of the gear pair, sum over the pairs in contact"),
+    "mesh_pair_force": Variable("N", "load shared by each candidate pair (0 out of contact)",
+                                "load carried by each candidate pair"),
+    "pairs_in_contact": Variable("1", "tooth pairs in contact",
+                                 "tooth pairs in contact at the cycle position"),
+    "linear_compliance": Variable(
+        "m N-1", "structural compliance of one pair (teeth and foundations, all slices)",
+        "structural compliance of one pair: both teeth and foundations"),
+    "contact_law_limit": Variable(
+        "N", "pair force above which the rough contact law is extrapolated beyond its stage-3 "
+             "curve (the proposed curve ends at the mean plane)",
+        "end of the stage-3 curve as a pair force (NaN for hertz)", _NAN),
+    "iso_ratio": Variable("1", "mean mesh stiffness over the cycle / ISO 6336 c_gamma_alpha b",
+                          "cycle-mean mesh stiffness against ISO 6336-1 Method B"),
+    **{f"compliance_{part}_{side}": Variable(
+        "m N-1", f"{part} compliance of the {side} tooth, all slices",
+        f"{part} compliance of the {side} tooth (sum over the slices)")
+       for part in ("bending", "shear", "axial", "foundation") for side in ("driving", "driven")},
+}
+_MESH_COORDS = {
+    "contact_model": Variable("1", "contact stiffness model",
+                              "contact law of the table: proposed, traditional, hertz"),
+    "position": Variable(
+        "m", "contact position s on the line of action from the driving base tangent point",
+        "contact position s over one pair's path of contact"),
+    "roll_angle": Variable("rad", "driving-gear roll angle from the start of contact",
+                           "driving-gear roll angle of each position"),
+    "cycle_position": Variable(
+        "m", "travel along the line of action since the last pair entered, u in [0, p_b)",
+        "position u in the mesh cycle"),
+    "cycle_roll_angle": Variable("rad", "driving-gear roll angle within the mesh cycle",
+                                 "driving-gear roll angle of each cycle position"),
+    "force": Variable("N", "pair or mesh force along the line of action",
+                      "force grid of the tables"),
+    "deflection": Variable("m", "pair deflection along the line of action",
+                           "deflection grid of the pair force table"),
+    "pair": Variable("1", "candidate pair j (0 entered last)", "candidate pair in mesh"),
+}
+_MESH = OutputFile("results/mesh/{surface}/seed{seed}.nc", _MESH_DATA, _MESH_COORDS)
+
+_QUASI_STATIC_NAMES = ("mesh_stiffness", "mesh_secant_stiffness", "mesh_contact_stiffness",
+                       "mesh_deflection")
+_QUASI_STATIC = OutputFile(
+    "results/mesh/{surface}/quasi_static.nc",
+    data_vars={
+        **_pick(_MESH_DATA, _QUASI_STATIC_NAMES),
+        **{f"{name}_mean": replace(_MESH_DATA[name],
+                                   long_name=_MESH_DATA[name].long_name + ", mean over seeds",
+                                   description=_MESH_DATA[name].description + ", mean over seeds")
+           for name in _QUASI_STATIC_NAMES},
+    },
+    coords={
+        **_pick(_MESH_COORDS, ("contact_model", "cycle_position", "cycle_roll_angle")),
+        "seed": _REALISATION,
+        "torque": _TORQUE,
+        "static_force": Variable("N", "static mesh force T / r_bp",
+                                 "static mesh force of the torque along the line of action"),
+        "pairs_in_contact": _MESH_DATA["pairs_in_contact"],
+    },
+)
+
+# --- stage 5: gear dynamics -----------------------------------------------------------------
+
+_DYNAMICS_DATA = {
+    **{f"acceleration_{axis}_{gear}": Variable(
+        units, f"{axis} acceleration of the {gear} gear",
+        f"{motion} acceleration of the {gear} gear along its {axis} degree of freedom")
+       for axis, units, motion in (("x", "m s-2", "translational"), ("y", "m s-2", "translational"),
+                                   ("theta", "rad s-2", "angular"))
+       for gear in ("driving", "driven")},
+    "mesh_force": Variable("N", "dynamic mesh force (Eq. 15)", "dynamic mesh force, paper Eq. 15"),
+    "transmission_error": Variable(
+        "m", "dynamic transmission error along the line of action (Eq. 16)",
+        "dynamic transmission error, paper Eq. 16"),
+    "mesh_stiffness": Variable("N m-1", "tangent mesh stiffness at the dynamic deflection",
+                               "tangent mesh stiffness of the run"),
+    "mesh_stiffness_secant": Variable("N m-1", "secant mesh stiffness, pair forces / deflection",
+                                      "secant mesh stiffness of the run"),
+    "pairs_in_contact": Variable("1", "tooth pairs in geometric contact",
+                                 "tooth pairs in geometric contact"),
+    "contact_lost": Variable("1", "1 where the mesh force is zero although pairs are in contact",
+                             "contact loss flag"),
+    "amplitude": Variable(
+        "m s-2", "one-sided amplitude spectrum of the driving gear's vertical acceleration",
+        "one-sided amplitude spectrum of the driving gear's vertical acceleration"),
+    "harmonic_amplitude": Variable("m s-2", "spectrum amplitude at k f_m",
+                                   "spectrum amplitude at the mesh harmonics k f_m"),
+    "rms_acceleration": Variable("m s-2", "RMS of the driving gear's vertical acceleration",
+                                 "RMS of the driving gear's vertical acceleration"),
+    "peak_to_peak_acceleration": Variable(
+        "m s-2", "peak-to-peak of the driving gear's vertical acceleration",
+        "peak-to-peak of the driving gear's vertical acceleration"),
+    "max_mesh_stiffness": Variable("N m-1", "largest mesh stiffness of the record",
+                                   "largest tangent mesh stiffness of the record"),
+    "mean_mesh_stiffness": Variable("N m-1", "mean mesh stiffness of the record",
+                                    "mean tangent mesh stiffness of the record"),
+    "min_mesh_stiffness": Variable("N m-1", "smallest mesh stiffness of the record (in contact)",
+                                   "smallest tangent mesh stiffness while in contact"),
+    "mesh_frequency": Variable("Hz", "mesh frequency z_p n / 60", "mesh frequency f_m"),
+}
+_DYNAMICS_COORDS = {
+    "time": Variable("s", "time since the start of the steady-state record",
+                     "time at dynamics.output_rate since the start of the steady-state record"),
+    "frequency": Variable("Hz", "frequency", "frequency of the spectrum's bins"),
+    "harmonic": Variable("1", "mesh harmonic order k", "mesh harmonic order k = 1 .. harmonics"),
+}
+_DYNAMICS = OutputFile("results/dynamics/{surface}/seed{seed}/{operating_point}.nc",
+                       _DYNAMICS_DATA, _DYNAMICS_COORDS)
+
+_DYNAMICS_SUMMARY_NAMES = ("rms_acceleration", "peak_to_peak_acceleration", "max_mesh_stiffness",
+                           "mean_mesh_stiffness", "min_mesh_stiffness", "mesh_frequency",
+                           "harmonic_amplitude", "amplitude")
+_DYNAMICS_SUMMARY = OutputFile(
+    "results/dynamics/summary.nc",
+    data_vars={name: _nan_allowed(_DYNAMICS_DATA[name], _DYNAMICS_DATA[name].description
+                                  + " of every run (NaN for a run that is not in the study)")
+               for name in _DYNAMICS_SUMMARY_NAMES},
+    coords={
+        "harmonic": _DYNAMICS_COORDS["harmonic"],
+        "surface": Variable("1", "surface", "surface name"),
+        "seed": _REALISATION,
+        "operating_point": Variable("1", "operating point", "operating point name"),
+        "torque": _TORQUE,
+        "speed": _SPEED,
+        "order": Variable("1", "frequency / mesh frequency",
+                          "mesh order of the spectrum's bins, k / record_periods"),
+    },
+)
+
+# --- sensitivity maps -----------------------------------------------------------------------
+
+_MAP_COORDS = {
+    "fractal_dimension": Variable("1", "fractal dimension D3", "fractal dimension D3 of the grid"),
+    "seed": _REALISATION,
+    "fractal_roughness": Variable("m", "fractal roughness G3", "fractal roughness G3 of the grid"),
+    "torque": _TORQUE,
+    "speed": _SPEED,
+    "time": Variable("s", "time in the steady-state record", "time of the mesh stiffness traces"),
+}
+_MAP_PART_DATA = {
+    **{f"{metric}{sweep}": Variable(
+        units, f"{metric.replace('_', ' ')} {where}", f"{metric.replace('_', ' ')} {where}", _NAN)
+       for metric, units in (("rms_acceleration", "m s-2"), ("peak_to_peak_acceleration", "m s-2"),
+                             ("max_mesh_stiffness", "N m-1"))
+       for sweep, where in (("", "at the base operating point"),
+                            ("_torque_sweep", "over the torque sweep"),
+                            ("_speed_sweep", "over the speed sweep"))},
+    **dict.fromkeys(("trace_base", "trace_torque", "trace_speed", "trace_roughness"), _TRACE),
+}
+_MAP_PART = OutputFile("results/maps/parts/D{dimension}/seed{seed}.nc", _MAP_PART_DATA,
+                       _MAP_COORDS)
+_FIG20 = OutputFile(
+    "results/maps/fig20.nc",
+    data_vars={name: variable for sweep in ("torque", "speed", "dimension", "roughness")
+               for name, variable in _over_seeds(f"mesh_stiffness_{sweep}", _TRACE).items()},
+    coords=_MAP_COORDS,
+)
+_FIG21 = OutputFile(
+    "results/maps/fig21.nc",
+    data_vars={name: variable for out, source in (
+        ("torque_D", "_torque_sweep"), ("torque_G", "_torque_sweep"), ("speed_D", "_speed_sweep"),
+        ("speed_G", "_speed_sweep"), ("G_D", ""))
+        for name, variable in _over_seeds(f"max_mesh_stiffness_{out}",
+                                          _MAP_PART_DATA[f"max_mesh_stiffness{source}"]).items()},
+    coords=_pick(_MAP_COORDS, ("fractal_dimension", "seed", "fractal_roughness", "torque",
+                               "speed")),
+)
+_FIG22 = OutputFile(
+    "results/maps/fig22.nc",
+    data_vars={name: variable for out, source in (
+        ("rms_acceleration", "rms_acceleration"),
+        ("peak_to_peak_acceleration", "peak_to_peak_acceleration"),
+        ("rms_acceleration_torque", "rms_acceleration_torque_sweep"),
+        ("rms_acceleration_speed", "rms_acceleration_speed_sweep"))
+        for name, variable in _over_seeds(out, _MAP_PART_DATA[source]).items()},
+    coords=_FIG21.coords,
+)
+
+# --- global sensitivity ---------------------------------------------------------------------
+
+_DESIGN_ROW = Variable("1", "row of the design", "row of the SALib design (Sobol rows first)")
+_SENSITIVITY_SAMPLES = OutputFile(
+    "results/maps/sensitivity/samples.nc",
+    data_vars={
+        "torque": Variable("N m", "torque", "driving torque of the row"),
+        "speed": Variable("rpm", "speed", "driving speed of the row"),
+        "fractal_dimension": Variable("1", "fractal dimension", "fractal dimension D3 of the row"),
+        "fractal_roughness": Variable("m", "fractal roughness", "fractal roughness G3 of the row"),
+        "log10_fractal_roughness": Variable(
+            "1", "log10 of G3 / 1 m (sampled uniformly)",
+            "the sampled variable of G3, which is sampled log-uniformly"),
+    },
+    coords={"sample": _DESIGN_ROW,
+            "method": Variable("1", "design the row belongs to", "sobol or morris")},
+)
+_SENSITIVITY_BATCH = OutputFile(
+    "results/maps/sensitivity/batch{batch}.nc",
+    data_vars={
+        "max_mesh_stiffness": Variable("N m-1", "max mesh stiffness",
+                                       "maximum dynamic tangent mesh stiffness of the row"),
+        "rms_acceleration": Variable("m s-2", "rms acceleration",
+                                     "RMS vertical acceleration of the row"),
+    },
+    coords={"sample": _DESIGN_ROW},
+)
+_MORRIS_SCALED = "divided by the output's mean over the Morris design"
+_SOBOL = OutputFile(
+    "results/maps/sobol.nc",
+    data_vars={
+        "S1": Variable("1", "first-order Sobol index", "first-order Sobol index"),
+        "S1_conf": Variable("1", "confidence half-width of S1 (bootstrap)",
+                            "bootstrap confidence half-width of S1 at conf_level"),
+        "ST": Variable("1", "total-order Sobol index", "total-order Sobol index"),
+        "ST_conf": Variable("1", "confidence half-width of ST (bootstrap)",
+                            "bootstrap confidence half-width of ST at conf_level"),
+        "morris_mu": Variable("1", "Morris mean elementary effect / output mean",
+                              f"Morris mean elementary effect, {_MORRIS_SCALED}"),
+        "morris_mu_star": Variable("1", "Morris mean absolute elementary effect / output mean",
+                                   f"Morris mean absolute elementary effect, {_MORRIS_SCALED}"),
+        "morris_sigma": Variable(
+            "1", "Morris standard deviation of the elementary effects / output mean",
+            f"standard deviation of the elementary effects, {_MORRIS_SCALED}"),
+        "morris_mu_star_conf": Variable(
+            "1", "confidence half-width of mu* (bootstrap) / output mean",
+            f"bootstrap half-width of mu*, {_MORRIS_SCALED}"),
+        "morris_scale_max_mesh_stiffness": Variable(
+            "N m-1", "mean max mesh stiffness over the Morris design",
+            "the Morris scale of max_mesh_stiffness (multiply to get SALib's raw statistics)"),
+        "morris_scale_rms_acceleration": Variable(
+            "m s-2", "mean rms acceleration over the Morris design",
+            "the Morris scale of rms_acceleration (multiply to get SALib's raw statistics)"),
+    },
+    coords={
+        "output": Variable("1", "model output", "model output: max_mesh_stiffness, "
+                                                "rms_acceleration"),
+        "parameter": Variable("1", "input parameter", "torque, speed, fractal_dimension, "
+                                                      "fractal_roughness"),
+        "parameter_units": Variable("1", "unit of the parameter's physical value",
+                                    "units of the parameter"),
+        "sampling": Variable("1", "sampling distribution between the bounds",
+                             "uniform, or log10-uniform for fractal_roughness"),
+    },
+)
+
+#: Every kind of netCDF output file: kind name -> its path, data variables and coordinates.
+OUTPUT_FILES: Mapping[str, OutputFile] = MappingProxyType({
+    "surface": _SURFACE,
+    "measured_surface": _MEASURED_SURFACE,
+    "asperities": _ASPERITIES,
+    "contact": _CONTACT,
+    "contact_summary": _CONTACT_SUMMARY,
+    "contact_bem": _CONTACT_BEM,
+    "mesh": _MESH,
+    "quasi_static": _QUASI_STATIC,
+    "dynamics": _DYNAMICS,
+    "dynamics_summary": _DYNAMICS_SUMMARY,
+    "map_part": _MAP_PART,
+    "fig20": _FIG20,
+    "fig21": _FIG21,
+    "fig22": _FIG22,
+    "sensitivity_samples": _SENSITIVITY_SAMPLES,
+    "sensitivity_batch": _SENSITIVITY_BATCH,
+    "sobol": _SOBOL,
+})
+
+
+def variable(kind: str, name: str) -> Variable:
+    """The catalogue entry of data variable or coordinate ``name`` of files of ``kind``.
+
+    Raises
+    ------
+    KeyError
+        If ``kind`` is not in :data:`OUTPUT_FILES` or its file has no ``name``.
+    """
+    entry = OUTPUT_FILES[kind]
+    found = entry.data_vars.get(name) or entry.coords.get(name)
+    if found is None:
+        raise KeyError(f"{entry.path} has no variable {name!r} in roughgear.variables")
+    return found
+
+
+def describe(dataset: xr.Dataset, kind: str) -> xr.Dataset:
+    """``dataset`` with every variable's and coordinate's attributes from the catalogue.
+
+    The attributes of each are replaced by :meth:`Variable.attrs` of its entry; data and
+    dimensions are shared with ``dataset``, which is left unchanged.
+
+    Parameters
+    ----------
+    dataset : xarray.Dataset
+        A stage's dataset, holding exactly the data variables and coordinates of ``kind``.
+    kind : str
+        Key of :data:`OUTPUT_FILES`.
+
+    Raises
+    ------
+    KeyError
+        If the dataset's data variables or coordinates differ from the catalogue's (a
+        variable the catalogue lacks, one it lists that is missing, or one on the wrong side).
+    """
+    entry = OUTPUT_FILES[kind]
+    out = dataset.copy(deep=False)
+    for role, names, catalogued in (("data variables", list(out.data_vars), entry.data_vars),
+                                    ("coordinates", list(out.coords), entry.coords)):
+        if set(names) != set(catalogued):
+            raise KeyError(f"{entry.path}: {role} {sorted(names)} differ from roughgear.variables "
+                           f"{sorted(catalogued)}")
+        for name in names:
+            out.variables[name].attrs = catalogued[name].attrs()
+    return out

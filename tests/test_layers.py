@@ -1,0 +1,52 @@
+"""The floors of the house: the science imports no codec or config, a codec no other codec.
+
+``roughgear.sources.imported_modules`` lists every package import of a module (lazy ones
+inside functions too), so these hold for every code path, not just the import-time one.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from roughgear.sources import imported_modules
+
+ROOT = Path(__file__).resolve().parents[1]
+PACKAGE = ROOT / "roughgear"
+
+SCIENCE = ["surface", "asperity", "contact", "gear", "mesh", "dynamics", "interpolate", "checks"]
+# what the science may not import: the codecs, the chain, the config and workflow helpers
+ABOVE_SCIENCE = ("roughgear.stages", "roughgear.chain", "roughgear.config", "roughgear.slices",
+                 "roughgear.sources", "roughgear.database", "roughgear.results",
+                 "roughgear.plotting")
+
+
+def _modules(*prefixes: str) -> list[tuple[str, Path]]:
+    out = []
+    for path in sorted(PACKAGE.rglob("*.py")):
+        name = ".".join(path.relative_to(ROOT).with_suffix("").parts).removesuffix(".__init__")
+        if any(name == f"roughgear.{p}" or name.startswith(f"roughgear.{p}.") for p in prefixes):
+            out.append((name, path))
+    return out
+
+
+@pytest.mark.parametrize("name, path", _modules(*SCIENCE), ids=lambda v: str(v))
+def test_the_science_imports_nothing_above_it(name, path):
+    above = {m for m in imported_modules(path, ROOT, name) if m.startswith(ABOVE_SCIENCE)}
+    assert not above, f"{name} imports {sorted(above)}"
+
+
+@pytest.mark.parametrize("name, path", [m for m in _modules("stages") if m[0] != "roughgear.stages"],
+                         ids=lambda v: str(v))
+def test_a_stage_codec_imports_no_other_stage(name, path):
+    stages = {m for m in imported_modules(path, ROOT, name)
+              if m.startswith("roughgear.stages.") and m != name}
+    assert not stages, f"{name} imports {sorted(stages)}"
+
+
+def test_the_chain_climbs_no_floor():
+    path = PACKAGE / "chain.py"
+    above = {m for m in imported_modules(path, ROOT, "roughgear.chain")
+             if m.startswith(("roughgear.stages", "roughgear.config", "roughgear.slices"))}
+    assert not above, sorted(above)

@@ -1,0 +1,200 @@
+"""Which rules a config key reaches: every key of the config, changed one at a time.
+
+A rule's params are its config slice (:mod:`roughgear.slices`); Snakemake reruns a job when
+they change. Each leaf key of the default config (every schema key, with the defaults
+filled in, and every key of each named surface, material, specimen and operating point) is
+changed to another valid value, and the set of rules whose slice moves must be exactly
+the one written below: a key a job uses but its slice lacks would leave a stale file, a
+key in a slice that its job does not use would rerun work for nothing.
+"""
+
+from __future__ import annotations
+
+import copy
+import fnmatch
+from pathlib import Path
+
+import pytest
+
+from roughgear import slices
+from roughgear.config import load_config, surface_names, validate_config
+from roughgear.errors import ConfigError
+
+ROOT = Path(__file__).resolve().parents[1]
+BASE = load_config(ROOT / "config" / "config.yaml")
+
+GEAR_SHAPE = {"mesh", "dynamics", "map_part", "sensitivity_batch"}
+CHAIN = {"map_part", "sensitivity_batch"}
+MAP_SURFACE = {"surface", "table2", "map_part", "maps", "sensitivity_batch"}
+
+# key pattern (fnmatch, first match wins) -> the rules whose slice it changes
+EXPECTED: list[tuple[str, set[str]]] = [
+    ("base_seed", {"surface", "table2"} | CHAIN),
+    ("surface_defaults.realisations", set()),  # the targets, not a job's inputs
+    ("surface_defaults.grid_points", {"surface", "table2"}),  # the maps have their own grid
+    ("surface_defaults.sample_length", MAP_SURFACE | {"contact", "mesh"}),
+    ("surface_defaults.gamma", MAP_SURFACE | {"contact"}),
+    ("surface_defaults.*", MAP_SURFACE),
+    ("surfaces.*.Ra_measured", {"table2"}),
+    ("surfaces.*", {"surface", "table2"}),
+    ("asperities.eq5_factor", {"asperities"} | CHAIN),
+    ("asperities.catalogue_levels", {"asperities"}),
+    ("asperities.figure_level_fraction", {"contact_figures"}),
+    ("validation.table2_realisations", {"table2"}),
+    ("sensitivity.batch_size", {"sensitivity_batch", "sobol"}),
+    ("sensitivity.realisation_seed", {"sensitivity_batch", "sobol"}),
+    ("sensitivity.num_resamples", {"sobol"}),
+    ("sensitivity.conf_level", {"sobol"}),
+    ("sensitivity.*", {"sensitivity_samples", "sobol"}),
+    ("bem.enabled", set()),  # whether the BEM rules exist
+    ("bem.surfaces", {"bem_figure"}),
+    ("bem.seeds", {"bem_figure"}),
+    ("bem.*", {"contact_bem"}),
+    ("materials.gear_steel.hardness", {"contact"} | CHAIN),  # not the teeth's elasticity
+    ("materials.gear_steel.*", {"contact", "mesh"} | CHAIN),
+    ("materials.cast_iron.*", {"contact"}),
+    # the dynamics slice carries the whole gear section (its files record it)
+    ("contact.material+gear.material", {"contact", "mesh", "dynamics"} | CHAIN),
+    ("contact.summary_loads", {"contact_summary"}),
+    ("contact.*", {"contact"} | CHAIN),
+    ("specimens.material", {"contact"}),
+    ("specimens.nominal_area", {"contact"}),
+    ("specimens.roughness_from", {"surface"}),
+    ("specimens.pressure_range", {"contact_specimens", "contact_figures"}),
+    ("specimens.surface.realisations", set()),
+    ("specimens.surface.sample_length", {"surface", "contact", "mesh"}),
+    # G of the profile is not used while roughness_from = Ra (G3 is fitted to Ra)
+    ("specimens.cases.*.fractal_roughness_profile", set()),
+    ("specimens.cases.*", {"surface"}),
+    ("gear.mass_*", {"dynamics"} | CHAIN),
+    ("gear.inertia_*", {"dynamics"} | CHAIN),
+    ("gear.*", GEAR_SHAPE),
+    ("mesh.*", {"mesh"} | CHAIN),
+    ("operating_points.*.torque", {"dynamics", "quasi_static"}),
+    ("operating_points.*.speed_rpm", {"dynamics"}),
+    ("dynamics.figure_operating_point", set()),  # an input of dynamics_figures, not a param
+    ("dynamics.figure_mesh_periods", {"dynamics_figures"}),
+    ("dynamics.harmonics", {"dynamics", "dynamics_figures"} | CHAIN),
+    ("dynamics.*", {"dynamics"} | CHAIN),
+    ("maps.recommendation.*", {"maps"}),
+    ("maps.surface.*", {"map_part", "maps", "sensitivity_batch"}),
+    ("maps.*", {"map_part", "maps"}),
+]
+
+# keys whose only valid changes are joint (cross-key rules) or need a value of their own
+JOINT = {"contact.material": ("contact.material+gear.material", {"gear.material": "cast_iron"}),
+         "gear.material": None}  # changed together with contact.material
+OWN_VALUE = {
+    "mesh.slices": 10, "gear.centre_distance": 0.1402, "contact.nominal_area": 1e-6,
+    "bem.surfaces": ["grade5"], "gear.cutter_tip_radius_coefficient": 0.3,
+    "asperities.figure_level_fraction": 0.75, "contact.material": "cast_iron",
+    "specimens.material": "gear_steel", "maps.base.torque": 200.0, "maps.base.speed_rpm": 750.0,
+    "maps.base.fractal_dimension": 2.45, "maps.base.fractal_roughness": 3.1623e-10,
+    "bem.enabled": "true", "dynamics.figure_operating_point": "op1", "bem.seeds": [0, 1],
+    "sensitivity.base_samples": 512, "sensitivity.morris.levels": 6,
+}
+ENUMS = {"contact.plastic_stiffness": "zero", "contact.traditional.variant": "T2_literal",
+         "contact.traditional.elastic_stiffness": "jiang", "specimens.roughness_from": "profile_G",
+         "mesh.lambda_c.model": "paper", "mesh.lambda_c.half_width": "printed",
+         "dynamics.contact_model": "traditional", "dynamics.coupling": "update",
+         "dynamics.vertical_axis": "y", "maps.recommendation.metric": "peak_to_peak_acceleration"}
+# leaves with nothing to change to here (a file path or an empty mapping of files)
+NO_CHANGE = {"validation.measured_vibration", "specimens.cases.grinding.measured_stiffness",
+             "specimens.cases.milling.measured_stiffness"}
+
+
+def leaves(mapping, prefix=()):
+    for key, value in mapping.items():
+        path = prefix + (str(key),)
+        if isinstance(value, dict) and value:
+            yield from leaves(value, path)
+        else:
+            yield path, value
+
+
+KEYS = [".".join(path) for path, _ in leaves(BASE)]
+
+
+def new_values(key, value):
+    if key in OWN_VALUE:
+        return [OWN_VALUE[key]]
+    if key in ENUMS:
+        return [ENUMS[key]]
+    if isinstance(value, bool):
+        return [not value]
+    if isinstance(value, int):
+        return [value + 1, value - 1]
+    if isinstance(value, float):
+        return [value * 1.01, value * 0.99]
+    if isinstance(value, list) and value and all(isinstance(x, float) for x in value):
+        return [[value[0] * 1.01] + value[1:], [value[0] * 0.99] + value[1:]]
+    return []
+
+
+def changed(config, key, value):
+    out = copy.deepcopy(config)
+    node = out
+    *parents, last = key.split(".")
+    for part in parents:
+        node = node[part]
+    node[last] = value
+    return out
+
+
+def all_slices(config):
+    out = {}
+    for rule in slices.RULE_SLICES:
+        if rule in slices.WILDCARD_RULES:
+            for name in surface_names(config):
+                out[(rule, name)] = slices.rule_slice(rule, config, surface=name)
+        else:
+            out[(rule,)] = slices.rule_slice(rule, config)
+    return out
+
+
+REFERENCE = all_slices(BASE)
+
+
+def expected_rules(pattern_key):
+    for pattern, rules in EXPECTED:
+        if fnmatch.fnmatchcase(pattern_key, pattern):
+            return rules
+    raise AssertionError(f"no expectation written for config key {pattern_key!r}")
+
+
+def test_every_key_of_the_default_config_is_covered():
+    assert len(KEYS) > 100  # the schema's keys with defaults filled in
+    missing = [key for key in KEYS if key not in NO_CHANGE and key not in JOINT
+               and not new_values(key, dict(leaves(BASE))[tuple(key.split("."))])]
+    assert missing == []
+
+
+@pytest.mark.parametrize("key", [k for k in KEYS if k not in NO_CHANGE and JOINT.get(k, 0) is not None])
+def test_a_key_changes_the_slices_of_exactly_its_rules(key):
+    value = dict(leaves(BASE))[tuple(key.split("."))]
+    pattern_key, extra = JOINT.get(key, (key, {}))
+    for new in new_values(key, value):
+        config = changed(BASE, key, new)
+        for other, other_value in extra.items():
+            config = changed(config, other, other_value)
+        try:
+            config = validate_config(config)
+        except ConfigError:
+            continue
+        got = all_slices(config)
+        moved = {name[0] for name in REFERENCE if REFERENCE[name] != got[name]}
+        assert moved == expected_rules(pattern_key), f"{key}: {value!r} -> {new!r}"
+        return
+    pytest.fail(f"{key}: no valid other value among {new_values(key, value)!r}")
+
+
+def test_reordering_keys_changes_no_slice():
+    reordered = {key: BASE[key] for key in reversed(list(BASE))}
+    reordered["gear"] = {key: BASE["gear"][key] for key in reversed(list(BASE["gear"]))}
+    assert all_slices(reordered) == REFERENCE
+
+
+def test_the_rules_take_their_params_from_the_slices():
+    text = "".join(path.read_text() for path in (ROOT / "workflow" / "rules").glob("*.smk"))
+    for rule in slices.RULE_SLICES:
+        assert f'rule_params("{rule}")' in text, rule

@@ -1,0 +1,92 @@
+"""Fingerprints of a run's result files, to pin a profile's results across refactors.
+
+A fingerprint holds, for every netCDF file under ``results/`` (figures, logs and the BEM
+extra excepted), each variable's shape, NaN count and a few float64 sums (sum, sum of
+squares, sum weighted by the flat index), and for every CSV file and every table of the
+result database the same of each numeric column plus the text of the others. Sums over
+every element change with any change of any element beyond rounding, so comparing two
+fingerprints to a relative 1e-12 pins the results (a change of 1e-6 in one element of
+a 10^4-element table moves its sums by 1e-10) while allowing the last-bit differences a
+different CPU or library build may give. ``python -m tests.workflow.fingerprint RESULTS
+OUT.json`` writes one.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import sqlite3
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import xarray as xr
+
+# outputs of optional extras (their presence depends on what is installed)
+OPTIONAL = ("_bem.nc", "bem_comparison.csv")
+
+
+def _numbers(values: np.ndarray) -> dict:
+    values = np.asarray(values)
+    if values.dtype.kind not in "fiub":
+        text = "\x1f".join(str(v) for v in values.ravel().tolist())
+        return {"shape": list(values.shape), "text_sha256": hashlib.sha256(text.encode()).hexdigest()}
+    flat = values.astype(np.float64).ravel()
+    finite = np.where(np.isfinite(flat), flat, 0.0)
+    weights = np.arange(1, flat.size + 1, dtype=np.float64) / max(flat.size, 1)
+    return {"shape": list(values.shape), "nan": int(np.isnan(flat).sum()),
+            "sum": float(finite.sum()), "sum_squares": float((finite**2).sum()),
+            "weighted_sum": float((finite * weights).sum())}
+
+
+def fingerprint(results: Path) -> dict:
+    """The fingerprint of every result file under ``results`` (keys: relative paths)."""
+    out: dict[str, dict] = {}
+    for path in sorted(results.rglob("*")):
+        name = str(path.relative_to(results))
+        if not path.is_file() or name.endswith(OPTIONAL) or name.startswith("figures"):
+            continue
+        if path.suffix == ".nc":
+            with xr.open_dataset(path) as ds:
+                out[name] = {var: _numbers(ds[var].values) for var in sorted(ds.variables)}
+        elif path.suffix == ".csv":
+            frame = pd.read_csv(path)
+            out[name] = {col: _numbers(frame[col].to_numpy()) for col in frame.columns}
+        elif path.suffix == ".sqlite":
+            with sqlite3.connect(f"file:{path}?mode=ro", uri=True) as db:
+                tables = [row[0] for row in db.execute(
+                    "select name from sqlite_master where type = 'table' order by name")]
+                for table in tables:
+                    frame = pd.read_sql_query(f'select * from "{table}"', db)
+                    out[f"{name}:{table}"] = {col: _numbers(frame[col].to_numpy())
+                                              for col in frame.columns}
+    return out
+
+
+def differences(got: dict, expected: dict, rtol: float = 1e-12) -> list[str]:
+    """Where two fingerprints differ beyond ``rtol`` (relative to the larger magnitude)."""
+    problems = []
+    for name in sorted(set(got) | set(expected)):
+        if name not in got or name not in expected:
+            problems.append(f"{name}: only in {'the run' if name in got else 'the reference'}")
+            continue
+        for var in sorted(set(got[name]) | set(expected[name])):
+            a, b = got[name].get(var), expected[name].get(var)
+            if a is None or b is None or a.keys() != b.keys():
+                problems.append(f"{name} {var}: present in one only or of another kind")
+                continue
+            for key in a:
+                x, y = a[key], b[key]
+                if isinstance(x, float):
+                    scale = max(abs(x), abs(y))
+                    if not (math.isclose(x, y, rel_tol=rtol, abs_tol=1e-300) or scale == 0):
+                        problems.append(f"{name} {var} {key}: {x!r} != {y!r}")
+                elif x != y:
+                    problems.append(f"{name} {var} {key}: differs")
+    return problems
+
+
+if __name__ == "__main__":
+    Path(sys.argv[2]).write_text(json.dumps(fingerprint(Path(sys.argv[1])), sort_keys=True))
