@@ -146,8 +146,9 @@ def patch_curve(catalogue: asperity.AsperityCatalogue, spec: surface.SurfaceSpec
                             float(contact["first_approach_fraction"]))
     curve = proposed_curve(catalogue, material, flats, eq5_factor=eq5_factor,
                            plastic_stiffness=contact["plastic_stiffness"])
-    stiffness = curve.stiffness
+    stiffness, approach = curve.stiffness, curve.approach
     if model == "traditional":
+        approach = None
         traditional = contact["traditional"]
         stiffness, _ = comparator_curve(
             traditional["variant"], curve.load, nominal_area=curve.nominal_area,
@@ -155,7 +156,8 @@ def patch_curve(catalogue: asperity.AsperityCatalogue, spec: surface.SurfaceSpec
             sample_length=spec.sample_length, spacing=spec.spacing, gamma=spec.gamma,
             material=material, plastic_stiffness=contact["plastic_stiffness"],
             elastic_stiffness=traditional["elastic_stiffness"])
-    return mesh.PatchCurve(load=curve.load, stiffness=stiffness), curve.nominal_area, curve.patch_area
+    return (mesh.PatchCurve(load=curve.load, stiffness=stiffness, approach=approach),
+            curve.nominal_area, curve.patch_area)
 
 
 def point_tables(catalogue: asperity.AsperityCatalogue, spec: surface.SurfaceSpec,

@@ -59,6 +59,10 @@ __all__ = [
     "MeshTables",
     "slice_count",
     "mesh_tables",
+    "hertz_half_width",
+    "RoughLayer",
+    "rough_layer",
+    "series_pair_law",
 ]
 
 #: Contact models a mesh table can be built for: the two rough-surface curves of stage 3
@@ -398,6 +402,15 @@ class MeshOptions:
     lambda_c : mapping
         The Eq. 11 surface contact coefficient: ``model`` ("unity" or "paper"),
         ``alpha_driving``, ``alpha_driven``, ``half_width`` ("hertz" or "printed").
+    contact_law : {"paper", "series"}
+        ``paper``: the rough stiffness replaces the Hertz stiffness of the slice (Eq. 12 as
+        printed, integrated from the curve's analytic K(P)). ``series``: the rough layer
+        in series with the bulk Hertz line contact, from the sweep's own P(delta)
+        (:func:`series_pair_law`).
+    rough_pressure_area : {"hertz_strip", "patch"}
+        Series law only: the nominal area over which the slice force loads the rough
+        layer, the Hertz strip 2 b x slice width or the generated patch side x slice
+        width (the paper's Fig. 6).
     """
 
     slices: int | None
@@ -409,6 +422,8 @@ class MeshOptions:
     max_force: float
     include_foundation: bool
     lambda_c: Mapping[str, Any]
+    contact_law: str = "paper"
+    rough_pressure_area: str = "hertz_strip"
 
     @classmethod
     def from_parameters(cls, params: Mapping[str, Any]) -> MeshOptions:
@@ -420,6 +435,8 @@ class MeshOptions:
             max_force=float(params["max_force"]),
             include_foundation=bool(params["include_foundation"]),
             lambda_c=dict(params["lambda_c"]),
+            contact_law=str(params.get("contact_law", "paper")),
+            rough_pressure_area=str(params.get("rough_pressure_area", "hertz_strip")),
         )
 
 
@@ -433,10 +450,15 @@ class PatchCurve:
         Normal load on the nominal area, N.
     stiffness : ndarray
         Tangent normal contact stiffness, N/m; NaN where the model is undefined.
+    approach : ndarray, optional
+        Approach of the flat from first contact at each load, m (the sweep's own
+        P(delta), for the series contact law; without it the series law integrates
+        d(delta) = dP / K).
     """
 
     load: NDArray[np.float64]
     stiffness: NDArray[np.float64]
+    approach: NDArray[np.float64] | None = None
 
 
 @dataclass(frozen=True)
@@ -578,14 +600,31 @@ def mesh_tables(geometry: GearGeometry, curves: Mapping[str, PatchCurve], *,
     contact_laws: dict[str, ContactLaw] = {}
     pair_laws: dict[str, PairLaw] = {}
     limits: dict[str, float] = {}
+    hertz_slice = float(hertz_stiffness_linear(slice_width, e, nu))
+    if options.contact_law == "series":
+        strip = 2.0 * hertz_half_width(geometry, positions, slice_force, slice_width, e, nu)
+        side = slice_width * math.sqrt(float(patch_area))
+        pressure_area = (strip * slice_width if options.rough_pressure_area == "hertz_strip"
+                         else np.full((positions.size, slice_force.size), side))
+    elif options.contact_law != "paper":
+        raise ValueError(f"contact_law must be 'paper' or 'series', got {options.contact_law!r}")
     for model in (m for m in chosen if m != "hertz"):
         curve = curves[model]
+        if options.contact_law == "series":
+            layer = rough_layer(curve, nominal_area=float(nominal_area), slice_force=slice_force,
+                                pressure_area=pressure_area)
+            # the force per pair at which the layer's pressure passes the curve's last load
+            beyond = layer.pressure > layer.pressure_limit
+            first = np.where(beyond.any(axis=1), beyond.argmax(axis=1), slice_force.size - 1)
+            limits[model] = n_slices * float(slice_force[first].min())
+            pair_laws[model] = series_pair_law(positions, linear, slice_force, hertz_slice, layer,
+                                               n_slices)
+            continue
         covered = np.where(np.isfinite(curve.stiffness), curve.load, np.nan)
         limits[model] = n_slices * area_ratio * float(np.nanmax(covered))
         contact_laws[model] = contact_law_from_curve(curve.load, curve.stiffness, area_ratio,
                                                      slice_force)
         pair_laws[model] = pair_law(positions, linear, contact_laws[model], n_slices, curvature)
-    hertz_slice = float(hertz_stiffness_linear(slice_width, e, nu))
     if "hertz" in chosen:
         pair_laws["hertz"] = pair_law(positions, linear, linear_contact_law(hertz_slice, slice_force),
                                       n_slices)
@@ -621,3 +660,143 @@ def _on_forces(law_force: NDArray[np.float64], values: NDArray[np.float64],
                forces: NDArray[np.float64]) -> NDArray[np.float64]:
     return np.stack([np.interp(forces, law_force, row) for row in values])
 
+
+def hertz_half_width(geometry: GearGeometry, positions: NDArray[np.float64],
+                     slice_force: NDArray[np.float64], slice_width: float, youngs_modulus: float,
+                     poisson_ratio: float) -> NDArray[np.float64]:
+    """Hertz half width b = sqrt(4 F' R* / (pi E* l)) of two cylinders, m, shape (positions, forces).
+
+    R* = R_cp R_cg / (R_cp + R_cg) from the involute curvature radii at each position,
+    E* = E / (2 (1 - nu^2)) for two bodies of one material, l the slice width
+    (Johnson 1985, 4.3; reference gear 2.5).
+    """
+    r_cp, r_cg = curvature_radii(geometry, np.asarray(positions, dtype=np.float64)[:, None])
+    reduced = r_cp * r_cg / (r_cp + r_cg)
+    modulus = youngs_modulus / (2.0 * (1.0 - poisson_ratio**2))
+    force = np.asarray(slice_force, dtype=np.float64)[None, :]
+    return np.sqrt(4.0 * force * reduced / (np.pi * modulus * slice_width))
+
+
+@dataclass(frozen=True)
+class RoughLayer:
+    """Compression of the rough layer of one slice, from the sweep's P(delta) (stage 3).
+
+    Attributes
+    ----------
+    approach : ndarray, shape (position, force)
+        Rough-layer compression at each slice force, m.
+    compliance : ndarray, shape (position, force)
+        d(approach)/d(slice force), m/N.
+    pressure : ndarray, shape (position, force)
+        Nominal pressure the layer carries, Pa.
+    pressure_limit : float
+        Largest nominal pressure of the swept curve, Pa (beyond it the curve is continued
+        with its last tangent).
+    """
+
+    approach: NDArray[np.float64]
+    compliance: NDArray[np.float64]
+    pressure: NDArray[np.float64]
+    pressure_limit: float
+
+
+def rough_layer(curve: PatchCurve, *, nominal_area: float, slice_force: NDArray[np.float64],
+                pressure_area: NDArray[np.float64]) -> RoughLayer:
+    """Rough-layer compression delta_rough(p) of each slice at each slice force.
+
+    Parameters
+    ----------
+    curve : PatchCurve
+        The stage-3 sweep of the patch, with ``approach``: load P (N on ``nominal_area``)
+        at each approach delta (m).
+    nominal_area : float
+        Nominal area of the curve's loads, m^2.
+    slice_force : ndarray, shape (force,)
+        Slice forces F' >= 0, N.
+    pressure_area : ndarray, shape (position, force)
+        Nominal area that carries F' at each position and force, m^2 (the Hertz strip
+        2 b l, or the patch).
+
+    Returns
+    -------
+    RoughLayer
+
+    Notes
+    -----
+    The curve is made monotone (running maximum of P, points where P does not grow
+    dropped), starts at (0, 0), and delta(p) is its monotone piecewise-cubic (PCHIP)
+    interpolant in the nominal pressure p = P / A, so the compression and its derivative
+    are those of the sweep itself (not the analytic Eq. 10 stiffness, which is not
+    dP/d(delta) of the sweep: reference contact D.1). The sweep ends where the flat reaches
+    the mean plane, at compression d_max; beyond its last pressure the layer saturates
+    towards 2 d_max (the flat pressing through the valleys, about as deep as the peaks are
+    high), continuous in value and slope, so that the smooth limit (d_max -> 0) is exact
+    and a load past the curve cannot compress the layer without bound.
+    """
+    from scipy.interpolate import PchipInterpolator
+
+    load = np.asarray(curve.load, dtype=np.float64)
+    if curve.approach is not None:
+        approach = np.asarray(curve.approach, dtype=np.float64)
+    else:
+        # a law given as K(P) only (the traditional closed forms, whose K is dP/d(delta)):
+        # delta(P) = integral of dP / K from the curve's first finite point
+        ok = np.isfinite(load) & np.isfinite(curve.stiffness) & (np.asarray(curve.stiffness) > 0)
+        load = load[ok]
+        compliance = 1.0 / np.asarray(curve.stiffness, dtype=np.float64)[ok]
+        approach = load[0] * compliance[0] + np.concatenate(
+            [[0.0], np.cumsum(0.5 * (compliance[1:] + compliance[:-1]) * np.diff(load))])
+    pressure_curve = np.maximum.accumulate(np.nan_to_num(load, nan=0.0)) / float(nominal_area)
+    keep = np.concatenate([[True], np.diff(pressure_curve) > 0]) & (pressure_curve > 0)
+    p_nodes = np.concatenate([[0.0], pressure_curve[keep]])
+    d_nodes = np.concatenate([[0.0], approach[keep]])
+    if p_nodes.size < 3:
+        raise ValueError("the contact curve has fewer than 2 points of growing load")
+    interpolant = PchipInterpolator(p_nodes, d_nodes, extrapolate=False)
+    slope = interpolant.derivative()
+    force = np.asarray(slice_force, dtype=np.float64)[None, :]
+    area = np.asarray(pressure_area, dtype=np.float64)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        pressure = np.where(area > 0, force / area, 0.0)
+    p_max, d_max, end_slope = p_nodes[-1], d_nodes[-1], float(slope(p_nodes[-1]))
+    inside = pressure <= p_max
+    # beyond the mean plane (the end of the sweep) the layer saturates: the flat can at most
+    # travel as far again, through the valleys, d_max + d_max (1 - exp(-(p - p_max) s / d_max)),
+    # continuous in value and slope s at p_max, stiffening towards full contact
+    excess = np.maximum(pressure - p_max, 0.0) * end_slope / d_max
+    compressed = np.where(inside, interpolant(np.minimum(pressure, p_max)),
+                          d_max * (2.0 - np.exp(-excess)))
+    d_dp = np.where(inside, slope(np.minimum(pressure, p_max)), end_slope * np.exp(-excess))
+    # d(pressure)/dF' for p = F' / A(F'): A = const (patch) gives 1/A; A ~ sqrt(F') (Hertz
+    # strip) gives 1/(2 A). Taken from the grid, so any area law is handled alike.
+    dp_df = np.gradient(pressure, np.asarray(slice_force, dtype=np.float64), axis=1)
+    return RoughLayer(approach=compressed, compliance=d_dp * dp_df, pressure=pressure,
+                      pressure_limit=float(p_max))
+
+
+def series_pair_law(positions: NDArray[np.float64], linear_compliance: NDArray[np.float64],
+                    slice_force: NDArray[np.float64], hertz_slice_stiffness: float,
+                    layer: RoughLayer, n_slices: int) -> PairLaw:
+    """Pair law with the rough layer in series with the bulk Hertz line contact.
+
+    Per slice the approach is delta(F') = F' / k_Hertz + delta_rough(F') (reference sheet
+    "grade deviations" 4: deflections add, 1/k = 1/k_Hertz + 1/k_rough), and the pair's
+    deflection C_lin F + delta(F / n) with the teeth's structural compliance C_lin. The smooth
+    limit (delta_rough -> 0) is the linear Hertz law exactly, and roughness can only add
+    compliance.
+
+    Returns
+    -------
+    PairLaw
+        ``contact_stiffness`` is the pair's contact stiffness n / (1/k_Hertz + d delta_rough/dF').
+    """
+    force_slice = np.asarray(slice_force, dtype=np.float64)
+    c_lin = np.asarray(linear_compliance, dtype=np.float64)
+    contact_compliance = 1.0 / float(hertz_slice_stiffness) + layer.compliance
+    contact_approach = force_slice[None, :] / float(hertz_slice_stiffness) + layer.approach
+    force = force_slice * n_slices
+    deflection = c_lin[:, None] * force[None, :] + contact_approach
+    tangent = 1.0 / (c_lin[:, None] + contact_compliance / n_slices)
+    return PairLaw(position=np.asarray(positions, dtype=np.float64), force=force,
+                   deflection=deflection, tangent_stiffness=tangent,
+                   contact_stiffness=n_slices / contact_compliance, linear_compliance=c_lin)

@@ -96,6 +96,7 @@ OWN_VALUE = {
 ENUMS = {"contact.plastic_stiffness": "zero", "contact.traditional.variant": "T2_literal",
          "contact.traditional.elastic_stiffness": "jiang", "specimens.roughness_from": "profile_G",
          "mesh.lambda_c.model": "paper", "mesh.lambda_c.half_width": "printed",
+         "mesh.contact_law": "series", "mesh.rough_pressure_area": "patch",
          "dynamics.contact_model": "traditional", "dynamics.coupling": "update",
          "dynamics.vertical_axis": "y", "maps.recommendation.metric": "peak_to_peak_acceleration"}
 # leaves with nothing to change to here (a file path or an empty mapping of files)

@@ -5,7 +5,9 @@
 - :mod:`roughgear.gear.tooth_stiffness`: bending, shear, axial and foundation
   compliance of a tooth, linear Hertz, pair and mesh stiffness (sheet Section 2,
   paper Eq. 12);
-- :mod:`roughgear.gear.iso6336`: ISO 6336-1 Method B c' and c_gamma_alpha (sheet Section 3).
+- :mod:`roughgear.gear.iso6336`: ISO 6336-1 Method B c' and c_gamma_alpha (sheet Section 3);
+- :mod:`roughgear.gear.iso1328`: ISO 1328-1 flank tolerances of a precision grade and seeded
+  per-tooth pitch and profile deviations inside them (grade-deviation sheet Sections 2-3).
 
 All quantities are SI (m, N, Pa, rad) unless a name says otherwise.
 """

@@ -27,9 +27,11 @@ __all__ = ["mesh_job", "patch_curves", "quasi_static_job"]
 
 def patch_curves(contact_ds: xr.Dataset, models: Sequence[str]) -> dict[str, mesh.PatchCurve]:
     """The stage-3 curve of every rough model of ``models`` in a contact dataset."""
-    return {model: mesh.PatchCurve(load=contact_ds["load"].sel(model=model).values,
-                                   stiffness=contact_ds["stiffness"].sel(model=model).values)
-            for model in models if model != "hertz"}
+    return {model: mesh.PatchCurve(
+        load=contact_ds["load"].sel(model=model).values,
+        stiffness=contact_ds["stiffness"].sel(model=model).values,
+        approach=contact_ds["approach"].values if model == "proposed" else None)
+        for model in models if model != "hertz"}
 
 
 def mesh_job(contact_ds: xr.Dataset, *, gear: Mapping[str, Any], material: Mapping[str, float],

@@ -457,6 +457,8 @@ properties:
       min_force: {type: number, exclusiveMinimum: 0, default: 1.0, description: "smallest mesh force of the tables in N"}
       max_force: {type: number, exclusiveMinimum: 0, default: 3.0e4, description: "largest pair and mesh force of the tables in N (3x the static force at 600 N m)"}
       include_foundation: {type: boolean, default: true, description: "include the Sainsot fillet-foundation compliance"}
+      contact_law: {type: string, enum: [paper, series], default: paper, description: "rough contact of a slice: paper = the rough stiffness in place of Hertz (Eq. 12 as printed); series = the rough layer (the sweep's own P(delta)) in series with the bulk Hertz line contact"}
+      rough_pressure_area: {type: string, enum: [hertz_strip, patch], default: hertz_strip, description: "series law only: the nominal area that loads the rough layer, the Hertz strip 2 b x slice width or the generated patch (paper Fig. 6)"}
       lambda_c:
         type: object
         additionalProperties: false
