@@ -159,11 +159,11 @@ def curvature_coefficient(
     if model != "paper":
         raise ValueError(f"lambda_c model must be 'unity' or 'paper', got {model!r}")
     r_cp, r_cg = curvature_radii(geometry, s)
-    reduced = r_cp * r_cg / (r_cp + r_cg)
     if half_width == "hertz":
-        modulus = youngs_modulus / (2.0 * (1.0 - poisson_ratio**2))
-        b = np.sqrt(4.0 * force * reduced / (np.pi * modulus * slice_width))
+        b = hertz_half_width(geometry, positions, slice_force, slice_width, youngs_modulus,
+                             poisson_ratio)
     elif half_width == "printed":
+        reduced = r_cp * r_cg / (r_cp + r_cg)
         b = np.sqrt(4.0 * slice_width * reduced * force / (np.pi * youngs_modulus))
     else:
         raise ValueError(f"half_width must be 'hertz' or 'printed', got {half_width!r}")
@@ -422,8 +422,8 @@ class MeshOptions:
     max_force: float
     include_foundation: bool
     lambda_c: Mapping[str, Any]
-    contact_law: str = "paper"
-    rough_pressure_area: str = "hertz_strip"
+    contact_law: str
+    rough_pressure_area: str
 
     @classmethod
     def from_parameters(cls, params: Mapping[str, Any]) -> MeshOptions:
@@ -435,8 +435,8 @@ class MeshOptions:
             max_force=float(params["max_force"]),
             include_foundation=bool(params["include_foundation"]),
             lambda_c=dict(params["lambda_c"]),
-            contact_law=str(params.get("contact_law", "paper")),
-            rough_pressure_area=str(params.get("rough_pressure_area", "hertz_strip")),
+            contact_law=str(params["contact_law"]),
+            rough_pressure_area=str(params["rough_pressure_area"]),
         )
 
 
@@ -590,7 +590,9 @@ def mesh_tables(geometry: GearGeometry, curves: Mapping[str, PatchCurve], *,
     forces = np.geomspace(f_min, f_max, options.forces)
     law_force = np.concatenate([[0.0], np.geomspace(f_min * 1e-6, f_max, 4 * options.forces)])
     slice_force = law_force / n_slices
-    area_ratio = slice_width * math.sqrt(float(patch_area)) / float(nominal_area)
+    # the slice's patch: the generated patch side (N dx) along the profile x the slice width
+    slice_patch_area = slice_width * math.sqrt(float(patch_area))
+    area_ratio = slice_patch_area / float(nominal_area)
     lam = options.lambda_c
     curvature = curvature_coefficient(
         geometry, positions, slice_force, slice_width, e, nu, model=lam["model"],
@@ -603,9 +605,8 @@ def mesh_tables(geometry: GearGeometry, curves: Mapping[str, PatchCurve], *,
     hertz_slice = float(hertz_stiffness_linear(slice_width, e, nu))
     if options.contact_law == "series":
         strip = 2.0 * hertz_half_width(geometry, positions, slice_force, slice_width, e, nu)
-        side = slice_width * math.sqrt(float(patch_area))
         pressure_area = (strip * slice_width if options.rough_pressure_area == "hertz_strip"
-                         else np.full((positions.size, slice_force.size), side))
+                         else np.full((positions.size, slice_force.size), slice_patch_area))
     elif options.contact_law != "paper":
         raise ValueError(f"contact_law must be 'paper' or 'series', got {options.contact_law!r}")
     for model in (m for m in chosen if m != "hertz"):
@@ -626,8 +627,8 @@ def mesh_tables(geometry: GearGeometry, curves: Mapping[str, PatchCurve], *,
                                                      slice_force)
         pair_laws[model] = pair_law(positions, linear, contact_laws[model], n_slices, curvature)
     if "hertz" in chosen:
-        pair_laws["hertz"] = pair_law(positions, linear, linear_contact_law(hertz_slice, slice_force),
-                                      n_slices)
+        pair_laws["hertz"] = pair_law(positions, linear,
+                                      linear_contact_law(hertz_slice, slice_force), n_slices)
     max_deflection = max(float(law.deflection[:, -1].max()) for law in pair_laws.values())
     min_deflection = min(float(np.min([np.interp(f_min, law.force, row) for row in law.deflection]))
                          for law in pair_laws.values())
@@ -664,7 +665,7 @@ def _on_forces(law_force: NDArray[np.float64], values: NDArray[np.float64],
 def hertz_half_width(geometry: GearGeometry, positions: NDArray[np.float64],
                      slice_force: NDArray[np.float64], slice_width: float, youngs_modulus: float,
                      poisson_ratio: float) -> NDArray[np.float64]:
-    """Hertz half width b = sqrt(4 F' R* / (pi E* l)) of two cylinders, m, shape (positions, forces).
+    """Hertz half width b = sqrt(4 F' R* / (pi E* l)) of two cylinders, m, (positions, forces).
 
     R* = R_cp R_cg / (R_cp + R_cg) from the involute curvature radii at each position,
     E* = E / (2 (1 - nu^2)) for two bodies of one material, l the slice width
@@ -690,8 +691,8 @@ class RoughLayer:
     pressure : ndarray, shape (position, force)
         Nominal pressure the layer carries, Pa.
     pressure_limit : float
-        Largest nominal pressure of the swept curve, Pa (beyond it the curve is continued
-        with its last tangent).
+        Largest nominal pressure of the swept curve, Pa (beyond it the layer saturates,
+        :func:`rough_layer`).
     """
 
     approach: NDArray[np.float64]

@@ -75,7 +75,18 @@ def imported_modules(path: Path, root: Path, module: str | None = None) -> set[s
     return found
 
 
+def _direct_imports(path: Path, root: Path, module: str) -> frozenset[str]:
+    stat = path.stat()
+    return _parsed_imports(str(path), str(root), module, stat.st_mtime_ns, stat.st_size)
+
+
 @functools.lru_cache(maxsize=None)
+def _parsed_imports(path: str, root: str, module: str, mtime_ns: int, size: int) -> frozenset[str]:
+    # one parse per file state and process: every rule's closure walks the same modules
+    # (a workflow parse asks for some 27 scripts), and an edited file is read again
+    return frozenset(imported_modules(Path(path), Path(root), module))
+
+
 def _closure(entries: tuple[str, ...], root: Path) -> tuple[str, ...]:
     seen: set[str] = set()
     todo = list(entries)
@@ -86,7 +97,7 @@ def _closure(entries: tuple[str, ...], root: Path) -> tuple[str, ...]:
         seen.add(name)
         path = module_file(name, root)
         if path is not None:
-            todo.extend(imported_modules(path, root, name) - seen)
+            todo.extend(_direct_imports(path, root, name) - seen)
     return tuple(sorted(seen))
 
 

@@ -81,58 +81,52 @@ def tables_dataset(tables: mesh.MeshTables, *, surface: str, seed: int,
                    parameters: Mapping[str, Any]) -> xr.Dataset:
     """The stage-4 dataset of :class:`roughgear.mesh.MeshTables` (``docs/results.md``)."""
     geometry, models, n_slices = tables.geometry, list(tables.models), tables.n_slices
-    positions, cycle, forces = tables.positions, tables.cycle, tables.forces
-    deflections, linear = tables.deflections, tables.linear_compliance
-    compliance = tables.compliance
-    limits, hertz_slice = tables.contact_law_limits, tables.hertz_slice_stiffness
-    slice_width, lam = tables.slice_width, parameters["mesh"]["lambda_c"]
-    pair_force, pair_deflection = tables.pair_force, tables.pair_deflection
-    pair_tangent, pair_contact = tables.pair_tangent_stiffness, tables.pair_contact_stiffness
-    mesh_vars = {name: [getattr(tables.mesh[m], name) for m in models] for name in
-                 ("deflection", "tangent_stiffness", "secant_stiffness", "contact_stiffness")}
-    mesh_pair_force = [tables.mesh[m].pair_force for m in models]
-    sample_length = parameters["sample_length"]
-    iso = tables.iso
-    roll_of = lambda s: (s - geometry.s_A) / geometry.driving.base_radius  # noqa: E731
+    cycle, iso = tables.cycle, tables.iso
+    meshes = [tables.mesh[m] for m in models]
+    mesh_pair_force = np.stack([table.pair_force for table in meshes])
+    tangent = np.stack([table.tangent_stiffness for table in meshes])
     pos_dims = ("contact_model", "position", "force")
     mesh_dims = ("contact_model", "cycle_position", "force")
-    tangent = np.stack(mesh_vars["tangent_stiffness"])
     data = {
-        "pair_force": (("contact_model", "position", "deflection"), pair_force),
-        "pair_deflection": (pos_dims, pair_deflection),
-        "pair_tangent_stiffness": (pos_dims, pair_tangent),
-        "pair_contact_stiffness": (pos_dims, pair_contact),
-        "mesh_deflection": (mesh_dims, np.stack(mesh_vars["deflection"])),
+        "pair_force": (("contact_model", "position", "deflection"), tables.pair_force),
+        "pair_deflection": (pos_dims, tables.pair_deflection),
+        "pair_tangent_stiffness": (pos_dims, tables.pair_tangent_stiffness),
+        "pair_contact_stiffness": (pos_dims, tables.pair_contact_stiffness),
+        "mesh_deflection": (mesh_dims, np.stack([table.deflection for table in meshes])),
         "mesh_stiffness": (mesh_dims, tangent),
-        "mesh_secant_stiffness": (mesh_dims, np.stack(mesh_vars["secant_stiffness"])),
-        "mesh_contact_stiffness": (mesh_dims, np.stack(mesh_vars["contact_stiffness"])),
-        "mesh_pair_force": (mesh_dims + ("pair",), np.stack(mesh_pair_force)),
-        "pairs_in_contact": ("cycle_position",
-                             mesh.cycle_pair_positions(geometry, cycle)[1].sum(axis=1)),
-        "linear_compliance": ("position", linear),
-        "contact_law_limit": ("contact_model", [limits.get(m, np.nan) for m in models]),
+        "mesh_secant_stiffness": (mesh_dims,
+                                  np.stack([table.secant_stiffness for table in meshes])),
+        "mesh_contact_stiffness": (mesh_dims,
+                                   np.stack([table.contact_stiffness for table in meshes])),
+        "mesh_pair_force": (mesh_dims + ("pair",), mesh_pair_force),
+        "pairs_in_contact": ("cycle_position", meshes[0].pairs_in_contact),
+        "linear_compliance": ("position", tables.linear_compliance),
+        "contact_law_limit": ("contact_model",
+                              [tables.contact_law_limits.get(m, np.nan) for m in models]),
         "iso_ratio": (("contact_model", "force"),
                       tangent.mean(axis=1) / iso.mesh_stiffness_N_per_m),
     }
     for part in ("bending", "shear", "axial", "foundation"):
         for side in ("driving", "driven"):
             data[f"compliance_{part}_{side}"] = (
-                "position", getattr(compliance, f"{part}_{side}") / n_slices)
+                "position", getattr(tables.compliance, f"{part}_{side}") / n_slices)
     ds = describe(xr.Dataset(data, coords={
         "contact_model": ("contact_model", list(models)),
-        "position": ("position", positions),
-        "roll_angle": ("position", roll_of(positions)),
+        "position": ("position", tables.positions),
+        "roll_angle": ("position",
+                       (tables.positions - geometry.s_A) / geometry.driving.base_radius),
         "cycle_position": ("cycle_position", cycle),
         "cycle_roll_angle": ("cycle_position", cycle / geometry.driving.base_radius),
-        "force": ("force", forces),
-        "deflection": ("deflection", deflections),
-        "pair": ("pair", np.arange(np.stack(mesh_pair_force).shape[-1])),
+        "force": ("force", tables.forces),
+        "deflection": ("deflection", tables.deflections),
+        "pair": ("pair", np.arange(mesh_pair_force.shape[-1])),
     }), "mesh")
     ds.attrs.update(provenance_attributes(f"mesh stiffness tables of {surface} seed {seed}",
                                           dict(parameters)))
     ds.attrs.update(
         surface=surface, seed=int(seed),
-        n_slices=n_slices, slice_width=slice_width, slice_patch_area=slice_width * sample_length,
+        n_slices=n_slices, slice_width=tables.slice_width,
+        slice_patch_area=tables.slice_width * parameters["sample_length"],
         operating_pressure_angle=geometry.operating_pressure_angle,
         centre_distance=geometry.centre_distance, contact_ratio=geometry.contact_ratio,
         base_pitch=geometry.base_pitch, s_A=geometry.s_A, s_B=geometry.s_B, s_C=geometry.s_C,
@@ -143,7 +137,8 @@ def tables_dataset(tables: mesh.MeshTables, *, surface: str, seed: int,
         root_radius_driving=geometry.driving.root_radius,
         root_radius_driven=geometry.driven.root_radius,
         line_of_action_length=geometry.tangent_distance,
-        hertz_slice_stiffness=hertz_slice, lambda_c_model=lam["model"],
+        hertz_slice_stiffness=tables.hertz_slice_stiffness,
+        lambda_c_model=parameters["mesh"]["lambda_c"]["model"],
         iso_single_stiffness=iso.single_stiffness_N_per_m,
         iso_mesh_stiffness=iso.mesh_stiffness_N_per_m,
         iso_single_stiffness_N_per_mm_um=iso.single_stiffness_N_per_mm_um,

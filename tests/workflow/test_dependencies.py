@@ -81,9 +81,12 @@ def test_the_rules_list_the_closure_of_their_scripts(tmp_path):
     assert seen > 20
 
 
+RULES_TEXT = "".join(path.read_text() for path in (ROOT / "workflow" / "rules").glob("*.smk"))
+
+
 def _script_of(rule: str) -> Path | None:
-    text = "".join(path.read_text() for path in (ROOT / "workflow" / "rules").glob("*.smk"))
-    match = re.search(rf"rule {rule}:.*?script:\s*\"\.\./scripts/(\w+)\.py\"", text, flags=re.DOTALL)
+    match = re.search(rf"rule {rule}:.*?script:\s*\"\.\./scripts/(\w+)\.py\"", RULES_TEXT,
+                      flags=re.DOTALL)
     return ROOT / "workflow" / "scripts" / f"{match.group(1)}.py" if match else None
 
 
