@@ -29,10 +29,6 @@ from typing import Any
 
 import numpy as np
 import xarray as xr
-from SALib.analyze import morris as morris_analyze
-from SALib.analyze import sobol as sobol_analyze
-from SALib.sample import morris as morris_sample
-from SALib.sample import sobol as sobol_sample
 
 from roughgear.variables import describe, variable
 
@@ -136,6 +132,8 @@ def sobol_design(problem: Mapping[str, Any], base_samples: int, seed: int) -> np
     numpy.ndarray
         (N (k + 2), k) rows in problem space (k = 4 parameters).
     """
+    from SALib.sample import sobol as sobol_sample  # SALib (with scipy.stats) costs 0.9 s to import
+
     return np.asarray(sobol_sample.sample(dict(problem), int(base_samples), calc_second_order=False,
                                           scramble=True, seed=int(seed)), dtype=np.float64)
 
@@ -149,6 +147,8 @@ def morris_design(problem: Mapping[str, Any], trajectories: int, levels: int,
     numpy.ndarray
         (trajectories (k + 1), k) rows in problem space.
     """
+    from SALib.sample import morris as morris_sample
+
     return np.asarray(morris_sample.sample(dict(problem), int(trajectories), num_levels=int(levels),
                                            optimal_trajectories=None, local_optimization=False,
                                            seed=int(seed)), dtype=np.float64)
@@ -182,6 +182,8 @@ def sobol_indices(problem: Mapping[str, Any], outputs: np.ndarray, *, num_resamp
     dict
         ``S1``, ``S1_conf``, ``ST``, ``ST_conf`` (arrays over the parameters, units 1).
     """
+    from SALib.analyze import sobol as sobol_analyze
+
     result = sobol_analyze.analyze(dict(problem), np.asarray(outputs, dtype=np.float64),
                                    calc_second_order=False, num_resamples=int(num_resamples),
                                    conf_level=float(conf_level), print_to_console=False,
@@ -202,6 +204,8 @@ def morris_indices(problem: Mapping[str, Any], design: np.ndarray, outputs: np.n
         the output (an elementary effect is the output change per step Delta of the unit
         hypercube, divided by Delta: the change over the whole range if linear).
     """
+    from SALib.analyze import morris as morris_analyze
+
     result = morris_analyze.analyze(dict(problem), np.asarray(design, dtype=np.float64),
                                     np.asarray(outputs, dtype=np.float64),
                                     num_resamples=int(num_resamples), conf_level=float(conf_level),

@@ -6,7 +6,8 @@ The list is derived here from the import statements (an AST walk), never kept by
 
 Every ``import`` and ``from ... import`` in a file counts, including those inside functions
 (lazy imports run too), and importing ``roughgear.a.b`` also runs the packages
-``roughgear/__init__.py`` and ``roughgear/a/__init__.py``. ``from roughgear.a import b``
+``roughgear/__init__.py`` and ``roughgear/a/__init__.py``, and a package's lazy re-exports
+(its ``_LAZY_EXPORTS`` literal, :mod:`roughgear._lazy`) count as imports of the package. ``from roughgear.a import b``
 counts ``roughgear.a.b`` when that is a module. Relative imports are resolved against the
 importing module. The closure is an over-approximation (a lazy import on a branch a job
 does not take still counts): a superfluous rerun is safe, a missing one leaves a stale file.
@@ -66,6 +67,7 @@ def imported_modules(path: Path, root: Path, module: str | None = None) -> set[s
                 anchor = module.split(".")[: len(module.split(".")) - node.level + is_package]
                 base = ".".join(anchor + ([base] if base else []))
             names = [base] + [f"{base}.{alias.name}" for alias in node.names]
+        names.extend(_lazy_export_modules(node))
         for name in names:
             if name.split(".")[0] != PACKAGE:
                 continue
@@ -73,6 +75,14 @@ def imported_modules(path: Path, root: Path, module: str | None = None) -> set[s
                 if module_file(prefix, root) is not None:
                     found.add(prefix)
     return found
+
+
+def _lazy_export_modules(node: ast.AST) -> list[str]:
+    """The submodules of a package's ``_LAZY_EXPORTS = {...}`` literal (roughgear/_lazy.py)."""
+    if not (isinstance(node, ast.Assign) and len(node.targets) == 1
+            and isinstance(node.targets[0], ast.Name) and node.targets[0].id == "_LAZY_EXPORTS"):
+        return []
+    return [str(module) for module in ast.literal_eval(node.value)]
 
 
 def _direct_imports(path: Path, root: Path, module: str) -> frozenset[str]:

@@ -20,55 +20,43 @@ All quantities are SI (m, N, Pa, s, rad) unless a name says otherwise.
 
 from __future__ import annotations
 
-from roughgear.dynamics.signals import (
-    amplitude_spectrum,
-    harmonic_amplitudes,
-    peak_to_peak,
-    rms,
-    whole_period_samples,
-)
-from roughgear.dynamics.simulation import DynamicResult, StepRule, simulate
-from roughgear.dynamics.statics import (
-    QuasiStaticMesh,
-    StaticEquilibrium,
-    linearised_matrices,
-    mean_mesh_stiffness,
-    natural_frequencies,
-    quasi_static_mesh,
-    static_equilibrium,
-    total_energy,
-)
-from roughgear.dynamics.system import DOF_NAMES, GearSystem
-from roughgear.dynamics.tables import (
-    PairForceTable,
-    StiffnessForceTable,
-    linear_pair_force_table,
-    mesh_potential_energy,
-    secant_stiffness_table,
-)
+from roughgear._lazy import lazy_exports
 
-__all__ = [
-    "DOF_NAMES",
-    "DynamicResult",
-    "GearSystem",
-    "PairForceTable",
-    "QuasiStaticMesh",
-    "StaticEquilibrium",
-    "StepRule",
-    "StiffnessForceTable",
-    "amplitude_spectrum",
-    "harmonic_amplitudes",
-    "linear_pair_force_table",
-    "linearised_matrices",
-    "mean_mesh_stiffness",
-    "mesh_potential_energy",
-    "natural_frequencies",
-    "peak_to_peak",
-    "quasi_static_mesh",
-    "rms",
-    "secant_stiffness_table",
-    "simulate",
-    "static_equilibrium",
-    "total_energy",
-    "whole_period_samples",
-]
+# submodule -> the names it re-exports; imported on first use (roughgear/_lazy.py)
+_LAZY_EXPORTS = {
+    "roughgear.dynamics.signals": (
+        "amplitude_spectrum",
+        "harmonic_amplitudes",
+        "peak_to_peak",
+        "rms",
+        "whole_period_samples",
+    ),
+    "roughgear.dynamics.simulation": (
+        "DynamicResult",
+        "StepRule",
+        "simulate",
+    ),
+    "roughgear.dynamics.statics": (
+        "QuasiStaticMesh",
+        "StaticEquilibrium",
+        "linearised_matrices",
+        "mean_mesh_stiffness",
+        "natural_frequencies",
+        "quasi_static_mesh",
+        "static_equilibrium",
+        "total_energy",
+    ),
+    "roughgear.dynamics.system": (
+        "DOF_NAMES",
+        "GearSystem",
+    ),
+    "roughgear.dynamics.tables": (
+        "PairForceTable",
+        "StiffnessForceTable",
+        "linear_pair_force_table",
+        "mesh_potential_energy",
+        "secant_stiffness_table",
+    ),
+}
+
+__getattr__, __dir__, __all__ = lazy_exports(__name__, _LAZY_EXPORTS)

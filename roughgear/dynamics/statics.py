@@ -12,7 +12,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg
 from numpy.typing import ArrayLike, NDArray
 
 from roughgear import checks
@@ -285,6 +284,8 @@ def natural_frequencies(
     numpy.ndarray, shape (6,)
         sqrt(eig(K, M)) / (2 pi); the first is the rigid-body rotation (0 up to rounding).
     """
+    import scipy.linalg  # here: most jobs that import the statics never ask for frequencies
+
     k = mean_mesh_stiffness(system) if mesh_stiffness is None else mesh_stiffness
     mass, _, stiffness = linearised_matrices(system, k)
     eig = scipy.linalg.eigh(stiffness, mass, eigvals_only=True)

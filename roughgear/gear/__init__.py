@@ -14,64 +14,44 @@ All quantities are SI (m, N, Pa, rad) unless a name says otherwise.
 
 from __future__ import annotations
 
-from roughgear.gear.geometry import (
-    GearGeometry,
-    GearPair,
-    ToothGeometry,
-    contact_positions,
-    contact_radii,
-    curvature_radii,
-    gear_geometry,
-    hunting_period,
-    involute,
-    mesh_frequency,
-    mesh_period_angle,
-    pairs_in_contact,
-    tooth_identity,
-)
-from roughgear.gear.iso6336 import ISO6336Stiffness, iso6336_for_pair, iso6336_stiffness
-from roughgear.gear.tooth_stiffness import (
-    PairCompliance,
-    SainsotCoefficients,
-    ToothCompliance,
-    foundation_compliance,
-    hertz_stiffness_linear,
-    load_angle,
-    mesh_stiffness_linear,
-    pair_compliance,
-    pair_stiffness_linear,
-    sainsot_coefficients,
-    tooth_compliance,
-    tooth_compliance_closed_form,
-)
+from roughgear._lazy import lazy_exports
 
-__all__ = [
-    "GearGeometry",
-    "GearPair",
-    "ISO6336Stiffness",
-    "PairCompliance",
-    "SainsotCoefficients",
-    "ToothCompliance",
-    "ToothGeometry",
-    "contact_positions",
-    "contact_radii",
-    "curvature_radii",
-    "foundation_compliance",
-    "gear_geometry",
-    "hertz_stiffness_linear",
-    "hunting_period",
-    "involute",
-    "iso6336_for_pair",
-    "iso6336_stiffness",
-    "load_angle",
-    "mesh_frequency",
-    "mesh_period_angle",
-    "mesh_stiffness_linear",
-    "pair_compliance",
-    "pair_stiffness_linear",
-    "pairs_in_contact",
-    "sainsot_coefficients",
-    "tooth_compliance",
-    "tooth_compliance_closed_form",
-    "tooth_identity",
-]
+# submodule -> the names it re-exports; imported on first use (roughgear/_lazy.py)
+_LAZY_EXPORTS = {
+    "roughgear.gear.geometry": (
+        "GearGeometry",
+        "GearPair",
+        "ToothGeometry",
+        "contact_positions",
+        "contact_radii",
+        "curvature_radii",
+        "gear_geometry",
+        "hunting_period",
+        "involute",
+        "mesh_frequency",
+        "mesh_period_angle",
+        "pairs_in_contact",
+        "tooth_identity",
+    ),
+    "roughgear.gear.iso6336": (
+        "ISO6336Stiffness",
+        "iso6336_for_pair",
+        "iso6336_stiffness",
+    ),
+    "roughgear.gear.tooth_stiffness": (
+        "PairCompliance",
+        "SainsotCoefficients",
+        "ToothCompliance",
+        "foundation_compliance",
+        "hertz_stiffness_linear",
+        "load_angle",
+        "mesh_stiffness_linear",
+        "pair_compliance",
+        "pair_stiffness_linear",
+        "sainsot_coefficients",
+        "tooth_compliance",
+        "tooth_compliance_closed_form",
+    ),
+}
+
+__getattr__, __dir__, __all__ = lazy_exports(__name__, _LAZY_EXPORTS)

@@ -19,7 +19,6 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.optimize import brentq
 
 from roughgear.errors import ConfigError
 
@@ -332,6 +331,9 @@ def _backlash_free_pressure_angle(pair: GearPair) -> float:
             "gives no backlash-free operating pressure angle in (0, 1.5) rad; allowed: a shift "
             "sum with inv(alpha_w) > 0"
         )
+    # imported here: scipy.optimize costs 0.25 s, and only jobs that build a pair need it
+    from scipy.optimize import brentq
+
     return float(brentq(lambda a: math.tan(a) - a - target, lo, hi, xtol=1e-15, rtol=1e-15))
 
 

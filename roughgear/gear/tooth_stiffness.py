@@ -19,7 +19,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.integrate import quad
 
 from roughgear.errors import ConfigError
 from roughgear.gear.geometry import GearGeometry, ToothGeometry, contact_positions, contact_radii
@@ -383,6 +382,8 @@ def tooth_compliance_closed_form(
     r_b, r_f = tooth.base_radius, tooth.root_radius
     upper = alpha2 - math.tan(math.acos(r_b / r_f)) if r_f > r_b else alpha2
     e, nu = youngs_modulus, poisson_ratio
+
+    from scipy.integrate import quad  # here, not at the top: geometry-only jobs skip its 0.3 s import
 
     alpha1_all = load_angle(tooth, r_c)
     out = np.empty((3,) + r_c.shape)

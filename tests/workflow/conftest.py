@@ -3,8 +3,11 @@
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
+import time
+from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
@@ -66,11 +69,67 @@ def planned_outputs(dry_run_stdout: str) -> set[str]:
     return {path.strip() for line in lines for path in line.split(", ")} - {""}
 
 
+@dataclass(frozen=True)
+class KilledRun:
+    """What the session's run looked like when it was killed (tests/workflow/test_faults.py)."""
+
+    contact_files: int
+    database_existed: bool
+
+
+def _run_killed_then_resumed(workdir: Path) -> KilledRun:
+    """Start the profile's run, SIGKILL its whole process tree once the run is well under
+    way (three contact curves written), then do what the README tells a user after a
+    killed run: release Snakemake's lock and run again, to the end."""
+    env = dict(os.environ, PYTHONPATH=str(workdir))
+    process = subprocess.Popen([sys.executable, "-m", "snakemake", "--cores", "2", "--configfile", "study.yaml"],
+                               cwd=workdir, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                               start_new_session=True)
+    deadline = time.monotonic() + 600
+    try:
+        while time.monotonic() < deadline and process.poll() is None:
+            if len(list((workdir / "results").glob("contact/*/seed*.nc"))) >= 3:
+                break
+            time.sleep(0.1)
+        if process.poll() is not None:
+            raise AssertionError("the run finished (or failed) before it could be killed")
+        os.killpg(process.pid, signal.SIGKILL)
+        process.wait(timeout=60)
+    finally:
+        if process.poll() is None:
+            os.killpg(process.pid, signal.SIGKILL)
+    killed = KilledRun(contact_files=len(list((workdir / "results").glob("contact/*/seed*.nc"))),
+                       database_existed=(workdir / "results/roughgear.sqlite").exists())
+    snakemake(workdir, "--unlock", "--configfile", "study.yaml")
+    snakemake(workdir, "--cores", "2", "--configfile", "study.yaml")
+    return killed
+
+
 @pytest.fixture(scope="session")
-def completed_run(tmp_path_factory, compiled_dynamics):
-    """One end-to-end run of config/test in a copy of the project, shared by the tests
-    (after the dynamics kernel is compiled, so the copies take numba's cache along)."""
+def _session_run(tmp_path_factory, compiled_dynamics) -> tuple[Path, KilledRun]:
     workdir = copy_project(tmp_path_factory.mktemp("workflow"))
     shutil.copy2(TEST_CONFIG, workdir / "study.yaml")
-    snakemake(workdir, "--cores", "2", "--configfile", "study.yaml")
-    return workdir
+    killed = _run_killed_then_resumed(workdir)
+    return workdir, killed
+
+
+@pytest.fixture(scope="session")
+def completed_run(_session_run) -> Path:
+    """The end-to-end run of config/test shared by the workflow tests, in a copy of the project.
+
+    It is a killed and resumed run: killed half-way, unlocked, run again to the end. One run
+    thus serves both promises. The fault tests check what the kill left and that the resumed
+    run wrote no stray file; every other test, the pinned fingerprint above all
+    (test_pinned_results.py, relative 1e-12 against the numbers committed in tests/data),
+    sees the results a resumed run gives, so a resume that differed from a clean run fails
+    there; and test_workflow.py reruns one job of each stage from a clean state and checks
+    its file bit for bit against this run's. The dynamics kernel is compiled first, so the
+    copy takes numba's cache along.
+    """
+    return _session_run[0]
+
+
+@pytest.fixture(scope="session")
+def killed_run(_session_run) -> KilledRun:
+    """The state :func:`completed_run` was in when it was killed."""
+    return _session_run[1]

@@ -1,75 +1,25 @@
-"""Faults and reproducibility: a killed run resumes to the results of a clean run, bit for bit."""
-
-import os
-import shutil
-import signal
-import subprocess
-import sys
-import time
-from pathlib import Path
+"""Faults: a killed run resumes to a complete run and leaves no stray file."""
 
 import numpy as np
 import pandas as pd
 import pytest
-import xarray as xr
-
-from roughgear import results
-
-from .conftest import TEST_CONFIG, copy_project, snakemake
 
 pytestmark = pytest.mark.workflow
 
-COMPARED_TABLES = ("surfaces", "contact", "mesh", "dynamics", "maps", "validation")
 
+def test_killed_run_resumes_to_a_complete_run_without_stray_files(completed_run, killed_run):
+    """The session's run was SIGKILLed half-way (whole process tree), unlocked and resumed.
 
-def assert_same_results(first: Path, second: Path) -> None:
-    """Every netCDF file and database table of two runs holds the same numbers, bit for bit."""
-    files = sorted(p.relative_to(first) for p in (first / "results").rglob("*.nc"))
-    assert files == sorted(p.relative_to(second) for p in (second / "results").rglob("*.nc"))
-    assert len(files) > 50
-    for name in files:
-        with xr.open_dataset(first / name) as a, xr.open_dataset(second / name) as b:
-            xr.testing.assert_identical(a.load(), b.load())
-    for table in COMPARED_TABLES:
-        pd.testing.assert_frame_equal(results.read(table, first / "results/roughgear.sqlite"),
-                                      results.read(table, second / "results/roughgear.sqlite"))
-    for csv in ("table2", "contact_specimens", "sensitivity", "recommendation"):
-        assert (first / f"results/validation/{csv}.csv").read_bytes() == (second / f"results/validation/{csv}.csv").read_bytes()
-
-
-def test_killed_run_resumes_to_the_results_of_an_uninterrupted_run(completed_run, tmp_path):
-    """A second clean run, killed half-way and resumed, gives the first run's numbers bit for bit.
-
-    This one run proves both promises: the jobs finished before the kill and those run after
-    the resume all started from a clean copy, so equality with the session's run shows that
-    two clean runs agree and that a resumed run agrees (one full run of the profile fewer
-    than a separate test of each).
+    Here: it was killed mid-way (some contact curves written, no database yet) and the
+    resumed run left no temporary file. That the resumed run's numbers are those of a clean
+    run is checked by the pinned fingerprint (test_pinned_results.py), and the bit-for-bit
+    reproducibility of every stage by test_workflow.py's rerun of one job of each stage.
     """
-    workdir = copy_project(tmp_path)
-    shutil.copy2(TEST_CONFIG, workdir / "study.yaml")
-    env = dict(os.environ, PYTHONPATH=str(workdir))
-    process = subprocess.Popen([sys.executable, "-m", "snakemake", "--cores", "2", "--configfile", "study.yaml"],
-                               cwd=workdir, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                               start_new_session=True)
-    deadline = time.monotonic() + 300
-    try:
-        # wait until the run is well under way (contact curves written), then kill the whole tree
-        while time.monotonic() < deadline and process.poll() is None:
-            if len(list((workdir / "results").glob("contact/*/seed*.nc"))) >= 3:
-                break
-            time.sleep(0.2)
-        assert process.poll() is None, "the run finished before it could be killed"
-        os.killpg(process.pid, signal.SIGKILL)
-        process.wait(timeout=60)
-    finally:
-        if process.poll() is None:
-            os.killpg(process.pid, signal.SIGKILL)
-    assert not (workdir / "results/roughgear.sqlite").exists()  # killed before the end
-    # what the README tells a user after a killed run: release Snakemake's lock, run again
-    snakemake(workdir, "--unlock", "--configfile", "study.yaml")
-    snakemake(workdir, "--cores", "2", "--configfile", "study.yaml")
-    assert not list((workdir / "results").rglob(".*.tmp")), "a temporary file survived the rerun"
-    assert_same_results(completed_run, workdir)
+    assert killed_run.contact_files >= 3
+    assert not killed_run.database_existed, "the run was killed after its last stage"
+    assert not list((completed_run / "results").rglob(".*.tmp")), "a temporary file survived the rerun"
+    assert not list((completed_run / "results").rglob("*-journal")), "an SQLite journal survived the rerun"
+    assert (completed_run / "results/roughgear.sqlite").is_file()
 
 
 def test_stale_temporary_file_of_a_killed_write_is_removed(tmp_path):

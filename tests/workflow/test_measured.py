@@ -52,7 +52,10 @@ def test_measured_surface_runs_through_every_stage(completed_run, tmp_path):
                                  "results/dynamics/grade", "results/maps/parts")) for p in planned), planned
     assert "results/validation/table2.csv" not in planned  # Table 2 is the W-M grades' check
 
-    snakemake(workdir, "--cores", "2", "--configfile", configfile)
+    # the scan's chain and the gathers this test reads (the figures that redraw with it are
+    # the same plotting calls as every grade's, tested on the session run)
+    snakemake(workdir, "results/dynamics/summary.nc", "results/roughgear.sqlite", "--cores", "2",
+              "--configfile", configfile)
     surface = xr.open_dataset(workdir / "results/surfaces/scan/seed0.nc")
     assert surface.attrs["source"] == f"scan.x3p sha256:{file_checksum(workdir / 'data/scan.x3p')}"
     assert surface["height"].shape == (128, 128)  # the scan's grid_points, cropped from 160

@@ -14,13 +14,15 @@ import subprocess
 import pytest
 import xarray as xr
 
-from .conftest import ROOT, TEST_CONFIG, copy_project, snakemake
+from .conftest import ROOT, snakemake
 
 pytestmark = pytest.mark.workflow
 
 SCRIPT = ROOT / "tests" / "slurm" / "local_slurm.sh"
-TARGETS = ("results/surfaces/grade5/seed0.nc", "results/asperities/grade5/seed0.nc",
-           "results/contact/grade5/seed0.nc")
+# one job of each of the first three stages, their inputs taken from the session run: three
+# independent jobs, side by side in one round of the cluster's status polling
+TARGETS = ("results/surfaces/grade5/seed0.nc", "results/asperities/grade6/seed0.nc",
+           "results/contact/grade7/seed0.nc")
 
 
 def _skip_reason() -> str | None:
@@ -52,8 +54,10 @@ def local_slurm(tmp_path_factory):
 
 
 def test_slurm_executor_reproduces_the_local_results(local_slurm, completed_run, tmp_path):
-    workdir = copy_project(tmp_path)
-    shutil.copy2(TEST_CONFIG, workdir / "study.yaml")
+    workdir = tmp_path / "run"
+    shutil.copytree(completed_run, workdir, symlinks=True)
+    for target in TARGETS:
+        (workdir / target).unlink()
     run = snakemake(workdir, *TARGETS, "--workflow-profile", "profiles/slurm-local", "--configfile", "study.yaml")
     submitted = (run.stdout + run.stderr).count("has been submitted with SLURM jobid")
     assert submitted == len(TARGETS), "the jobs did not run through SLURM"

@@ -133,14 +133,33 @@ def test_changing_one_grade_reruns_only_that_grade(completed_run, tmp_path):
     assert planned_outputs(changed.stdout) == expected
 
 
-def test_same_config_gives_bit_identical_surfaces(completed_run, tmp_path):
-    workdir = copy_project(tmp_path)
-    shutil.copy2(TEST_CONFIG, workdir / "study.yaml")
-    target = "results/surfaces/grade5/seed1.nc"
-    snakemake(workdir, target, "--cores", "1", "--configfile", "study.yaml")
-    first = xr.open_dataset(completed_run / target)["height"].values
-    second = xr.open_dataset(workdir / target)["height"].values
-    assert np.array_equal(first, second)
+# one output of each stage that computes numbers from a seed (the gathers only copy them)
+RERUN_PATTERNS = ("surfaces/grade5/seed1.nc", "asperities/grade6/seed0.nc", "contact/grade7/seed1.nc",
+                  "mesh/grade5/seed0.nc", "dynamics/grade6/seed1/*.nc", "maps/parts/*/seed1.nc",
+                  "maps/sensitivity/batch0.nc", "validation/table2.csv")
+
+
+def test_same_config_gives_bit_identical_files_at_every_stage(completed_run, tmp_path):
+    """Rerun one job of each computing stage from the session run's inputs: same files, bit for bit.
+
+    With the session run itself a killed-and-resumed one (conftest.py), this is the check
+    that the same config and seed give the same numbers: each job here starts afresh in a
+    new process, from the same inputs, and must write exactly the file the session wrote.
+    """
+    workdir = tmp_path / "run"
+    shutil.copytree(completed_run, workdir, symlinks=True)
+    targets = sorted(str(path.relative_to(workdir)) for pattern in RERUN_PATTERNS
+                     for path in (workdir / "results").glob(pattern))
+    assert len(targets) >= len(RERUN_PATTERNS)
+    for target in targets:
+        (workdir / target).unlink()
+    snakemake(workdir, *targets, "--cores", "2", "--configfile", "study.yaml")  # deleted: so rewritten
+    for target in targets:
+        if target.endswith(".nc"):
+            with xr.open_dataset(completed_run / target) as first, xr.open_dataset(workdir / target) as second:
+                xr.testing.assert_identical(first.load(), second.load())
+        else:
+            assert (completed_run / target).read_bytes() == (workdir / target).read_bytes()
 
 
 # Three refusals run through `snakemake` itself: a schema error, a cross-key error and a

@@ -1,0 +1,67 @@
+"""Job start-up: the import time of each workflow script, in a fresh interpreter.
+
+Every Snakemake job of this workflow is one ``python`` process running one script of
+``workflow/scripts/``. Before it does any work it pays the interpreter, Snakemake's own
+preamble (unpickling the ``snakemake`` object imports ``snakemake.script`` and
+``snakemake.logging``) and the script's imports. This benchmark measures, per script, the
+module-level imports of the script (parsed from its source, so the list cannot go stale),
+as the best of ``--repeat`` fresh interpreters, against two plain baselines measured in the
+same run: the bare interpreter and the interpreter plus Snakemake's preamble imports.
+
+Run: ``python benchmarks/bench_startup.py [--repeat 5]``. The ``imports`` column is the time
+the script's own imports add over the Snakemake baseline (issue 14's budget is 0.5 s).
+"""
+
+from __future__ import annotations
+
+import argparse
+import ast
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+SCRIPTS = ROOT / "workflow" / "scripts"
+PREAMBLE = "import snakemake.script, snakemake.logging, snakemake.iocontainers"
+
+
+def top_level_imports(path: Path) -> list[str]:
+    """The module-level import statements of a script, as source lines."""
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    return [ast.unparse(node) for node in tree.body if isinstance(node, (ast.Import, ast.ImportFrom))]
+
+
+def fresh_time(code: str, repeat: int) -> float:
+    """Best wall time in s of ``repeat`` fresh interpreters running ``code``."""
+    best = float("inf")
+    for _ in range(repeat):
+        start = time.perf_counter()
+        subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT)
+        best = min(best, time.perf_counter() - start)
+    return best
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument("scripts", nargs="*", help="script names (default: all)")
+    args = parser.parse_args()
+    bare = fresh_time("pass", args.repeat)
+    preamble = fresh_time(PREAMBLE, args.repeat)
+    print(f"bare interpreter {bare:.3f} s; with Snakemake's preamble imports {preamble:.3f} s")
+    print(f"{'script':<26s} {'start-up s':>10s} {'imports s':>10s}")
+    paths = sorted(SCRIPTS.glob("*.py"))
+    if args.scripts:
+        paths = [p for p in paths if p.stem in args.scripts]
+    worst = 0.0
+    for path in paths:
+        code = "\n".join([PREAMBLE, *top_level_imports(path)])
+        total = fresh_time(code, args.repeat)
+        worst = max(worst, total - preamble)
+        print(f"{path.stem:<26s} {total:10.3f} {total - preamble:10.3f}")
+    print(f"largest import time of a script: {worst:.3f} s (budget 0.5 s)")
+
+
+if __name__ == "__main__":
+    main()
