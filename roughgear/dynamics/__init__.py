@@ -12,6 +12,8 @@
   reference right-hand side;
 - :mod:`roughgear.dynamics.signals`: RMS, peak-to-peak, amplitude spectrum, mesh harmonics,
   and the :class:`~roughgear.dynamics.signals.RecordMetrics` of a record;
+- :mod:`roughgear.dynamics.deviations`: the flank deviations of both gears as each pair's
+  no-load separation over a hunting period, and the loaded static transmission error;
 - :mod:`roughgear.dynamics.run`: one operating point (system, run and record metrics), as the
   dynamics stage and :mod:`roughgear.chain` run it.
 
@@ -24,6 +26,13 @@ from roughgear._lazy import lazy_exports
 
 # submodule -> the names it re-exports; imported on first use (roughgear/_lazy.py)
 _LAZY_EXPORTS = {
+    "roughgear.dynamics.deviations": (
+        "LoadedTransmissionError",
+        "PairSeparation",
+        "loaded_transmission_error",
+        "pair_separation",
+        "shaft_order_amplitudes",
+    ),
     "roughgear.dynamics.signals": (
         "amplitude_spectrum",
         "harmonic_amplitudes",

@@ -1,0 +1,328 @@
+"""Excitation by the flank deviations of both gears: no-load separation and loaded static TE.
+
+The precision grade of a gear is defined by its pitch and profile deviations (ISO 1328-1;
+:mod:`roughgear.gear.iso1328` draws them per tooth). Here they become what the mesh feels
+(reference sheet "grade deviations and rough mesh", Section 3):
+
+- :func:`pair_separation`: the no-load separation e of every tooth pair of a hunting period
+  along its path of contact, a :class:`PairSeparation` table;
+- :func:`loaded_transmission_error`: the static load sharing with each pair's separation,
+  sum_j F_j(s_j, delta - e_j) = F, over every mesh period of a hunting period: the loaded
+  static transmission error delta and the pair forces;
+- :func:`shaft_order_amplitudes`: the lines of a hunting-period signal at multiples of a
+  shaft frequency (the sidebands the deviations add beside the mesh harmonics).
+
+Conventions (the sheet's, with one sign made explicit):
+
+- Tooth numbering: the pair that enters at A at the start of mesh period c (c counted from
+  the start of a hunting period, c = 0 .. H - 1, H = lcm(z_p, z_g)) is driving tooth
+  c mod z_p on driven tooth c mod z_g (:func:`roughgear.gear.geometry.tooth_identity`); in
+  period k it is candidate pair j = k - c of :func:`roughgear.gear.geometry.pair_positions`.
+- Every deviation is positive where material is missing (:class:`ToothDeviations`), so the
+  separation of a pair is the *sum* of its two teeth's deviations:
+  e = F_p,p + F_p,g + f_alpha,p(roll_p) + f_alpha,g(roll_g). The sheet writes the pitch part
+  as F_p,p - F_p,g with both cumulative deviations measured in one angular direction; the
+  two gears turn in opposite senses, so with each gear's deviation measured as material
+  missing on its own drive flank the difference becomes a sum. The draws are symmetric in
+  sign, so the two readings describe the same population of gears.
+- Roll position along each tooth's evaluation range, taken as the path of contact: the
+  driving flank is met from its root (at A) to its tip (at E), roll_p = (s - s_A) / (s_E -
+  s_A); the driven flank from its tip to its root, roll_g = 1 - roll_p, both measured from
+  the root end as :meth:`ToothDeviations.profile_deviation` expects.
+- A pair with delta <= e carries no force (its teeth are apart); all e = 0 is the model
+  without deviations exactly.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from roughgear import checks
+from roughgear.dynamics.system import GearSystem
+from roughgear.errors import ConfigError
+from roughgear.gear.geometry import GearGeometry, hunting_period, pair_positions, tooth_identity
+from roughgear.gear.iso1328 import ToothDeviations
+from roughgear.interpolate import interp_rows
+
+__all__ = [
+    "LoadedTransmissionError",
+    "PairSeparation",
+    "loaded_transmission_error",
+    "pair_separation",
+    "shaft_order_amplitudes",
+]
+
+# bisection halvings of the load-sharing bracket: from a bracket of at most ~1e-3 m this
+# reaches the spacing of doubles near 1e-5 m (about 1.7e-21 m) with room to spare
+_BISECTIONS = 100
+
+
+@dataclass(frozen=True)
+class PairSeparation:
+    """No-load separation of every tooth pair of a hunting period along its path of contact.
+
+    Attributes
+    ----------
+    position : numpy.ndarray, shape (n_s,)
+        Positions s on the line of action, from s_A to s_E [m], increasing.
+    separation : numpy.ndarray, shape (H, n_s)
+        e of the pair that enters at A at the start of mesh period c (row c) at each
+        position [m]; positive: the pair touches later than a perfect one.
+    teeth_driving, teeth_driven : int
+        z_p and z_g (H = lcm(z_p, z_g) rows).
+    """
+
+    position: NDArray[np.float64]
+    separation: NDArray[np.float64]
+    teeth_driving: int
+    teeth_driven: int
+
+    def __post_init__(self) -> None:
+        position = np.asarray(self.position, dtype=np.float64)
+        separation = np.asarray(self.separation, dtype=np.float64)
+        if position.ndim != 1 or position.size < 2 or not np.all(np.diff(position) > 0):
+            raise ConfigError("PairSeparation.position must be a strictly increasing grid of >= 2 positions")
+        period = hunting_period(self.teeth_driving, self.teeth_driven)
+        if separation.shape != (period, position.size):
+            raise ConfigError(
+                f"PairSeparation.separation has shape {separation.shape}; allowed: "
+                f"(hunting period {period}, {position.size} positions)"
+            )
+        if not np.all(np.isfinite(separation)):
+            raise ConfigError("PairSeparation.separation holds a non-finite value; allowed: finite lengths [m]")
+        object.__setattr__(self, "position", position)
+        object.__setattr__(self, "separation", separation)
+
+    @property
+    def hunting_period(self) -> int:
+        """H = lcm(z_p, z_g) mesh periods."""
+        return int(self.separation.shape[0])
+
+    def at(self, period: ArrayLike, pair: ArrayLike, position: ArrayLike) -> NDArray[np.float64]:
+        """e of candidate pair ``pair`` in mesh period ``period`` at position ``position`` [m].
+
+        Arguments broadcast; the period counts from the start of a hunting period (any
+        integer, taken modulo H); the position is clamped to the grid, linear in between.
+        """
+        entry = np.mod(np.asarray(period, dtype=np.int64) - np.asarray(pair, dtype=np.int64),
+                       self.hunting_period)
+        s = np.asarray(position, dtype=np.float64)
+        entry, s = np.broadcast_arrays(entry, s)
+        grid = self.position
+        index = np.clip(np.searchsorted(grid, s, side="right") - 1, 0, grid.size - 2)
+        weight = np.clip((s - grid[index]) / (grid[index + 1] - grid[index]), 0.0, 1.0)
+        lo = self.separation[entry, index]
+        return lo + weight * (self.separation[entry, index + 1] - lo)
+
+
+def pair_separation(geometry: GearGeometry, driving: ToothDeviations, driven: ToothDeviations,
+                    *, positions: int = 65) -> PairSeparation:
+    """No-load separation of every pair of a hunting period (sheet Section 3).
+
+    Parameters
+    ----------
+    geometry : GearGeometry
+        Pair geometry (teeth, path of contact).
+    driving, driven : ToothDeviations
+        Deviations of every tooth of each gear (:func:`roughgear.gear.iso1328.draw_deviations`).
+    positions : int, optional
+        Nodes of the position grid over [s_A, s_E] (>= 2); the profile waviness of
+        :class:`ToothDeviations` has a few waves, so 65 nodes resolve it well.
+
+    Returns
+    -------
+    PairSeparation
+        e = F_p,p + F_p,g + f_alpha,p(roll_p) + f_alpha,g(roll_g) per pair and position.
+    """
+    z_p, z_g = geometry.driving.teeth, geometry.driven.teeth
+    for name, deviations, teeth in (("driving", driving, z_p), ("driven", driven, z_g)):
+        if deviations.cumulative_pitch.shape != (teeth,):
+            raise ConfigError(
+                f"{name} deviations hold {deviations.cumulative_pitch.shape[0]} teeth; allowed: "
+                f"the gear's {teeth}"
+            )
+    n = int(positions)
+    if n < 2:
+        raise ConfigError(f"positions = {positions!r}; allowed: an integer >= 2")
+    s = np.linspace(geometry.s_A, geometry.s_E, n)
+    roll = (s - geometry.s_A) / (geometry.s_E - geometry.s_A)
+    period = hunting_period(z_p, z_g)
+    tooth_p, tooth_g = tooth_identity(np.arange(period), 0, z_p, z_g)
+    pitch = driving.cumulative_pitch[tooth_p] + driven.cumulative_pitch[tooth_g]
+    profile = (driving.profile_deviation(tooth_p[:, None], roll[None, :])
+               + driven.profile_deviation(tooth_g[:, None], 1.0 - roll[None, :]))
+    return PairSeparation(position=s, separation=pitch[:, None] + profile,
+                          teeth_driving=z_p, teeth_driven=z_g)
+
+
+@dataclass(frozen=True)
+class LoadedTransmissionError:
+    """Static load sharing with the pairs' separations over one hunting period.
+
+    Attributes
+    ----------
+    mesh_position : numpy.ndarray, shape (n,)
+        u in [0, p_b) of each sample within a mesh period [m].
+    transmission_error : numpy.ndarray, shape (H, n)
+        delta solving sum_j F_j(s_j, delta - e_j) = F in mesh period c at u [m].
+    pair_force : numpy.ndarray, shape (H, n, n_candidates)
+        F_j [N] (0 out of contact or while delta <= e_j).
+    pairs_loaded : numpy.ndarray of int, shape (H, n)
+        Pairs that carry force.
+    mesh_force : float
+        F [N].
+    """
+
+    mesh_position: NDArray[np.float64]
+    transmission_error: NDArray[np.float64]
+    pair_force: NDArray[np.float64]
+    pairs_loaded: NDArray[np.int64]
+    mesh_force: float
+
+    @property
+    def peak_to_peak(self) -> float:
+        """Peak-to-peak of the loaded static transmission error over the hunting period [m]."""
+        return float(np.ptp(self.transmission_error))
+
+    @property
+    def signal(self) -> NDArray[np.float64]:
+        """delta as one record in time order, H n samples (n per mesh period)."""
+        return self.transmission_error.reshape(-1)
+
+
+def _pair_forces(cols: NDArray[np.float64], deflection: NDArray[np.float64],
+                 approach: NDArray[np.float64]) -> NDArray[np.float64]:
+    """F_j at pair deflections ``approach`` (any shape (..., J)); 0 at or below zero.
+
+    ``cols`` (..., J, n_d) holds each pair's force curve on the grid ``deflection``;
+    linear in each cell, extrapolated linearly beyond the last node.
+    """
+    d = np.maximum(approach, 0.0)
+    idx = np.clip(np.searchsorted(deflection, d, side="right") - 1, 0, deflection.size - 2)
+    lo = np.take_along_axis(cols, idx[..., None], axis=-1)[..., 0]
+    hi = np.take_along_axis(cols, idx[..., None] + 1, axis=-1)[..., 0]
+    weight = (d - deflection[idx]) / (deflection[idx + 1] - deflection[idx])
+    return np.where(approach > 0.0, lo + weight * (hi - lo), 0.0)
+
+
+def loaded_transmission_error(system: GearSystem, separation: PairSeparation, *,
+                              samples_per_period: int = 32,
+                              mesh_force: float | None = None) -> LoadedTransmissionError:
+    """Loaded static transmission error over one hunting period (sheet Section 3).
+
+    Parameters
+    ----------
+    system : GearSystem
+        The system (pair force table, geometry, torque).
+    separation : PairSeparation
+        e of every pair (:func:`pair_separation`).
+    samples_per_period : int, optional
+        Mesh positions u = k p_b / n, k = 0 .. n - 1, per mesh period.
+    mesh_force : float or None, optional
+        Mesh force to carry [N]; default T_p / R_bp.
+
+    Returns
+    -------
+    LoadedTransmissionError
+
+    Raises
+    ------
+    ConfigError
+        If the pairs in contact cannot carry the force within the table's last deflection.
+
+    Notes
+    -----
+    The total force sum_j F_j(s_j, delta - e_j) is continuous and non-decreasing in delta
+    (each pair's curve is, and is 0 below its separation), so delta is found by bisection
+    of [min_j e_j, max_j e_j + d_max] to the spacing of doubles: with all e = 0 it equals the
+    exact solve of :func:`roughgear.dynamics.statics.quasi_static_mesh` to rounding.
+    """
+    g = system.geometry
+    if (separation.teeth_driving, separation.teeth_driven) != (g.driving.teeth, g.driven.teeth):
+        raise ConfigError(
+            f"PairSeparation is for {separation.teeth_driving}/{separation.teeth_driven} teeth; "
+            f"allowed: the system's {g.driving.teeth}/{g.driven.teeth}"
+        )
+    n = int(samples_per_period)
+    if n < 1:
+        raise ConfigError(f"samples_per_period = {samples_per_period!r}; allowed: an integer >= 1")
+    f_total = system.static_mesh_force if mesh_force is None else checks.positive("mesh_force", mesh_force)
+    u = np.arange(n) * (g.base_pitch / n)
+    s, in_contact = pair_positions(g, u)  # (n, J)
+    table = system.pair_force
+    cols = interp_rows(table.position, table.force, s)  # (n, J, n_d)
+    period = separation.hunting_period
+    pairs = np.arange(s.shape[1])
+    e = separation.at(np.arange(period)[:, None, None], pairs[None, None, :], s[None, :, :])  # (H, n, J)
+    e_in = np.where(in_contact[None], e, np.inf)
+    lo = np.min(e_in, axis=2)
+    hi = np.max(np.where(in_contact[None], e, -np.inf), axis=2) + table.deflection[-1]
+    cols_b = np.broadcast_to(cols[None], (period,) + cols.shape)
+
+    def total(delta: NDArray[np.float64]) -> NDArray[np.float64]:
+        forces = _pair_forces(cols_b, table.deflection, delta[..., None] - e)
+        return np.sum(forces * in_contact[None], axis=2)
+
+    capacity = total(hi)
+    if np.any(capacity < f_total):
+        c, k = np.unravel_index(int(np.argmin(capacity - f_total)), capacity.shape)
+        raise ConfigError(
+            f"PairForceTable.deflection ends at {table.deflection[-1]:.6g} m, where the pairs in "
+            f"contact of mesh period {c} carry {capacity[c, k]:.6g} N < the mesh force "
+            f"{f_total:.6g} N (u = {u[k]:.6g} m); allowed: a table reaching a larger deflection"
+        )
+    for _ in range(_BISECTIONS):
+        mid = 0.5 * (lo + hi)
+        below = total(mid) < f_total
+        lo = np.where(below, mid, lo)
+        hi = np.where(below, hi, mid)
+    delta = hi
+    forces = _pair_forces(cols_b, table.deflection, delta[..., None] - e) * in_contact[None]
+    return LoadedTransmissionError(
+        mesh_position=u, transmission_error=delta, pair_force=forces,
+        pairs_loaded=np.sum(forces > 0.0, axis=2).astype(np.int64), mesh_force=float(f_total),
+    )
+
+
+def shaft_order_amplitudes(signal: ArrayLike, samples_per_period: int, teeth: int,
+                           orders: ArrayLike, *, mesh_orders: ArrayLike = (0,)) -> NDArray[np.float64]:
+    """Amplitudes of the lines at f = h f_m + k f_shaft of a whole-hunting-period record.
+
+    Parameters
+    ----------
+    signal : array_like, shape (H n,)
+        A record of whole mesh periods, n samples each, covering whole revolutions of the
+        gear (a hunting period does for both gears).
+    samples_per_period : int
+        n.
+    teeth : int
+        z of the gear whose shaft frequency f_shaft = f_m / z is meant.
+    orders : array_like of int
+        k (may be negative for lower sidebands).
+    mesh_orders : array_like of int, optional
+        h: the mesh harmonics the sidebands sit around (0: the shaft orders themselves).
+
+    Returns
+    -------
+    numpy.ndarray, shape (len(mesh_orders), len(orders))
+        Amplitude of a sine at each line (2 |X| / N), in the signal's unit.
+    """
+    x = np.asarray(signal, dtype=np.float64)
+    n = int(samples_per_period)
+    periods = x.size // n
+    if x.ndim != 1 or x.size != periods * n or periods % int(teeth):
+        raise ConfigError(
+            f"signal of {x.size} samples; allowed: whole revolutions of the {teeth}-tooth gear "
+            f"at {n} samples per mesh period"
+        )
+    spectrum = np.abs(np.fft.rfft(x)) * 2.0 / x.size
+    revolutions = periods // int(teeth)  # bins per shaft order
+    h = np.asarray(mesh_orders, dtype=np.int64)[:, None]
+    k = np.asarray(orders, dtype=np.int64)[None, :]
+    bins = h * periods + k * revolutions
+    if np.any(bins <= 0) or np.any(bins >= spectrum.size - 1):
+        raise ConfigError("a requested line lies at zero frequency or at or beyond Nyquist")
+    return spectrum[bins]

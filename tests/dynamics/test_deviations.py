@@ -1,0 +1,158 @@
+"""Flank deviations as mesh excitation: separation table and loaded static TE (grade sheet Section 3).
+
+Checks that cannot be argued with: zero deviations give the load sharing without
+deviations; one tooth short by much more than the static deflection is unloaded exactly
+while another pair is in contact (2 (eps_alpha - 1) mesh periods per revolution); a pure
+eccentricity gives a line of its own amplitude at the shaft frequency; scaled deviations
+scale the light-load transmission error's variation.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from roughgear.dynamics import GearSystem, linear_pair_force_table, quasi_static_mesh
+from roughgear.dynamics.deviations import (
+    PairSeparation,
+    loaded_transmission_error,
+    pair_separation,
+    shaft_order_amplitudes,
+)
+from roughgear.errors import ConfigError
+from roughgear.gear.geometry import GearPair, gear_geometry, hunting_period
+from roughgear.gear.iso1328 import ToothDeviations, draw_deviations, flank_tolerances
+
+GEOMETRY = gear_geometry(GearPair(35, 34, 4e-3, math.radians(25), 0.2565, 0.2596, 35e-3))
+Z_P, Z_G = 35, 34
+K_PAIR = 5e8  # N/m, a constant single-pair stiffness
+N = 24  # samples per mesh period
+
+
+def system(torque: float = 250.0, stiffness=None) -> GearSystem:
+    pos = np.linspace(GEOMETRY.s_A, GEOMETRY.s_E, 81)
+    k = np.full(pos.size, K_PAIR) if stiffness is None else stiffness(pos)
+    return GearSystem(geometry=GEOMETRY, pair_force=linear_pair_force_table(pos, k, 400e-6),
+                      torque_driving=torque)
+
+
+def deviations(teeth: int, pitch=None, slope=None, form=None) -> ToothDeviations:
+    zero = np.zeros(teeth)
+    cumulative = zero if pitch is None else np.asarray(pitch, float)
+    return ToothDeviations(single_pitch=cumulative - np.roll(cumulative, 1), cumulative_pitch=cumulative,
+                           profile_slope=zero if slope is None else slope,
+                           profile_form=zero if form is None else form,
+                           form_phase=zero, form_waves=2, eccentricity=0.0)
+
+
+def test_pair_separation_sums_both_teeth_at_their_roll_positions():
+    rng = np.random.default_rng(3)
+    p = draw_deviations(rng, Z_P, flank_tolerances(0.14, 4e-3, 35e-3, 6), fraction=0.5)
+    g = draw_deviations(rng, Z_G, flank_tolerances(0.136, 4e-3, 35e-3, 6), fraction=0.5)
+    sep = pair_separation(GEOMETRY, p, g, positions=33)
+    assert sep.separation.shape == (hunting_period(Z_P, Z_G), 33) == (1190, 33)
+    # the pair that entered in period c = 100 (teeth 100 mod 35 = 30 and 100 mod 34 = 32),
+    # seen as candidate pair 1 in period 101, at the mid path (roll 1/2 for both teeth)
+    s_mid = 0.5 * (GEOMETRY.s_A + GEOMETRY.s_E)
+    expected = (p.cumulative_pitch[30] + g.cumulative_pitch[32]
+                + p.profile_deviation(30, 0.5) + g.profile_deviation(32, 0.5))
+    assert sep.at(101, 1, s_mid) == pytest.approx(expected, rel=1e-12, abs=1e-18)
+    # at A the driving flank is at its root (roll 0), the driven one at its tip (roll 1)
+    at_a = (p.cumulative_pitch[30] + g.cumulative_pitch[32]
+            + p.profile_deviation(30, 0.0) + g.profile_deviation(32, 1.0))
+    assert sep.at(100, 0, GEOMETRY.s_A) == pytest.approx(at_a, rel=1e-12, abs=1e-18)
+    # periods count modulo the hunting period
+    assert sep.at(101 + 1190, 1, s_mid) == sep.at(101, 1, s_mid)
+
+
+def test_zero_deviations_give_the_load_sharing_without_deviations():
+    sys_ = system(stiffness=lambda s: 4.2e8 + 2e8 * np.sin(np.pi * (s - GEOMETRY.s_A)
+                                                          / (GEOMETRY.s_E - GEOMETRY.s_A)))
+    zero = pair_separation(GEOMETRY, deviations(Z_P), deviations(Z_G), positions=5)
+    loaded = loaded_transmission_error(sys_, zero, samples_per_period=N)
+    plain = quasi_static_mesh(sys_, loaded.mesh_position)
+    np.testing.assert_allclose(loaded.transmission_error,
+                               np.broadcast_to(plain.transmission_error, loaded.transmission_error.shape),
+                               rtol=1e-12, atol=0)
+    np.testing.assert_allclose(loaded.pair_force[0], plain.pair_force, rtol=1e-12, atol=1e-9)
+
+
+def test_a_short_tooth_is_unloaded_while_another_pair_is_in_contact():
+    """One driving tooth short by e = 20 um, F / k = 0.4 um at 10 N m: the short tooth's
+    pair carries force only in its single-contact zone, so it is unloaded for exactly the
+    double-contact time, 2 (eps_alpha - 1) mesh periods of every revolution."""
+    pitch = np.zeros(Z_P)
+    pitch[7] = 20e-6
+    sep = pair_separation(GEOMETRY, deviations(Z_P, pitch=pitch), deviations(Z_G), positions=5)
+    sys_ = system(torque=10.0)
+    assert sys_.static_mesh_force / K_PAIR < 20e-6 / 20
+    n = 400
+    loaded = loaded_transmission_error(sys_, sep, samples_per_period=n)
+    # candidate pair j in period c is the pair that entered in c - j
+    s = GEOMETRY.s_A + loaded.mesh_position[:, None] + np.arange(loaded.pair_force.shape[2]) * GEOMETRY.base_pitch
+    in_contact = (s >= GEOMETRY.s_A) & (s < GEOMETRY.s_E)
+    periods = np.arange(Z_P)  # one revolution of the pinion, starting at c = 0
+    entered = periods[:, None, None] - np.arange(in_contact.shape[1])[None, None, :]
+    short = (np.mod(entered, Z_P) == 7) & in_contact[None]
+    unloaded = short & (loaded.pair_force[:Z_P] == 0.0)
+    eps = GEOMETRY.contact_ratio
+    assert unloaded.sum() / n == pytest.approx(2.0 * (eps - 1.0), abs=2.0 / n)
+    # while it is alone it carries the whole force, at delta = e + F / k
+    alone = short & (in_contact.sum(axis=1)[None, :, None] == 1)
+    assert np.all(loaded.pair_force[:Z_P][alone] == pytest.approx(sys_.static_mesh_force, rel=1e-9))
+    # highest: the short pair alone, e + F / k; lowest: two sound pairs sharing, F / (2 k)
+    force = sys_.static_mesh_force
+    assert loaded.peak_to_peak == pytest.approx(20e-6 + force / K_PAIR - force / (2 * K_PAIR), rel=1e-9)
+
+
+@pytest.mark.parametrize("gear", ["driving", "driven"])
+def test_an_eccentricity_gives_a_line_of_its_amplitude_at_the_shaft_frequency(gear):
+    """F_p,i = A cos(2 pi i / z + phi) along the line of action (an eccentricity A): at light
+    load the teeth follow it, so the TE has a line of amplitude A at f_shaft = f_m / z. Two
+    corrections, both below 0.5 %: the sampling of the cosine once per tooth (sinc(pi / z))
+    and the sharing of two neighbouring teeth in the double zone (cos(pi / z))."""
+    amplitude, teeth = 5e-6, (Z_P if gear == "driving" else Z_G)
+    cosine = amplitude * np.cos(2 * np.pi * np.arange(teeth) / teeth + 0.3)
+    if gear == "driving":
+        sep = pair_separation(GEOMETRY, deviations(Z_P, pitch=cosine), deviations(Z_G), positions=5)
+    else:
+        sep = pair_separation(GEOMETRY, deviations(Z_P), deviations(Z_G, pitch=cosine), positions=5)
+    loaded = loaded_transmission_error(system(torque=5.0), sep, samples_per_period=N)
+    line, second = shaft_order_amplitudes(loaded.signal, N, teeth, [1, 2])[0]
+    assert line == pytest.approx(amplitude, rel=0.02)
+    # at light load the double zone follows the lesser of two neighbouring deviations, a
+    # slight distortion of the cosine: its second order stays a few per cent of the first
+    assert second < 0.05 * amplitude
+
+
+def test_scaled_deviations_scale_the_light_load_transmission_error_variation():
+    rng = np.random.default_rng(11)
+    p = draw_deviations(rng, Z_P, flank_tolerances(0.14, 4e-3, 35e-3, 6), fraction=0.5)
+    g = draw_deviations(rng, Z_G, flank_tolerances(0.136, 4e-3, 35e-3, 6), fraction=0.5)
+    sep = pair_separation(GEOMETRY, p, g)
+    # rigid-ish teeth at light load: delta - min_j e_j -> 0, the variation is the deviations'
+    sys_ = system(torque=0.5)
+    one = loaded_transmission_error(sys_, sep, samples_per_period=8)
+    doubled = PairSeparation(sep.position, 2.0 * sep.separation, Z_P, Z_G)
+    two = loaded_transmission_error(sys_, doubled, samples_per_period=8)
+    assert two.peak_to_peak == pytest.approx(2.0 * one.peak_to_peak, rel=1e-3)
+
+
+def test_a_table_that_cannot_carry_the_force_is_refused_naming_the_mesh_period():
+    pitch = np.zeros(Z_P)
+    pitch[3] = 5e-6
+    sep = pair_separation(GEOMETRY, deviations(Z_P, pitch=pitch), deviations(Z_G), positions=5)
+    pos = np.linspace(GEOMETRY.s_A, GEOMETRY.s_E, 5)
+    short_table = GearSystem(geometry=GEOMETRY, torque_driving=400.0,  # F = 6.3 kN > 5e8 N/m x 10 um
+                             pair_force=linear_pair_force_table(pos, np.full(5, K_PAIR), 10e-6))
+    with pytest.raises(ConfigError, match="mesh period .* carry .* < the mesh force"):
+        loaded_transmission_error(short_table, sep, samples_per_period=4)
+
+
+def test_separation_tables_of_the_wrong_shape_are_refused():
+    with pytest.raises(ConfigError, match="hunting period 1190"):
+        PairSeparation(np.array([0.0, 1.0]), np.zeros((35, 2)), Z_P, Z_G)
+    with pytest.raises(ConfigError, match="non-finite"):
+        PairSeparation(np.array([0.0, 1.0]), np.full((1190, 2), np.nan), Z_P, Z_G)
