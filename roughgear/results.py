@@ -58,6 +58,18 @@ def _connect(database: PathType) -> Iterator[sqlite3.Connection]:
         connection.close()
 
 
+# What a reading statement does; everything else (ATTACH, VACUUM INTO, PRAGMA, writes,
+# CREATE, ...) is denied by the authorizer before SQLite runs any of the statement.
+_READ_ACTIONS = frozenset({sqlite3.SQLITE_SELECT, sqlite3.SQLITE_READ, sqlite3.SQLITE_FUNCTION,
+                           sqlite3.SQLITE_RECURSIVE})
+
+
+def _reading_only(action: int, arg1: str | None, arg2: str | None, database: str | None,
+                  trigger: str | None) -> int:
+    """SQLite authorizer of :func:`query`: allow reading statements only."""
+    return sqlite3.SQLITE_OK if action in _READ_ACTIONS else sqlite3.SQLITE_DENY
+
+
 def _tables(connection: sqlite3.Connection) -> list[str]:
     rows = connection.execute(
         "SELECT name FROM sqlite_master WHERE type = 'table' AND name NOT LIKE 'sqlite_%' ORDER BY name"
@@ -203,14 +215,21 @@ def query(sql: str, database: PathType = DEFAULT_DATABASE,
     Raises
     ------
     DataError
-        If the database is missing (run ``snakemake -j2`` first) or the query fails (bad
-        SQL, an unknown table or column, or an attempt to write); the message lists the
-        known tables.
+        If the database is missing (run ``snakemake -j2`` first), the statement does more
+        than read (an SQLite authorizer refuses ATTACH, VACUUM, PRAGMA, writes and the
+        like before anything runs; the message names the statement), or the query fails
+        (bad SQL, an unknown table or column); the message lists the known tables.
     """
     with _connect(database) as connection:
+        connection.set_authorizer(_reading_only)
         try:
             return pd.read_sql_query(sql, connection, params=params)
         except (sqlite3.Error, pd.errors.DatabaseError) as exc:
             reason = " ".join(str(exc).split())
+            if "not authorized" in reason or "authorization denied" in reason:
+                statement = " ".join(str(sql).split())
+                statement = statement if len(statement) <= 200 else statement[:200] + "..."
+                raise DataError(f"{database}: refused {statement!r}; allowed: reading statements "
+                                "only (SELECT, WITH ... SELECT)") from exc
             raise DataError(f"{database}: query failed ({reason}); known tables: "
                             f"{', '.join(_tables(connection))}") from exc

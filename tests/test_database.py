@@ -303,9 +303,46 @@ def test_unknown_table_column_and_missing_file_raise_data_error(built, tmp_path)
 
 def test_database_is_opened_read_only(built):
     _, path = built
-    with pytest.raises(DataError, match="readonly"):
+    with pytest.raises(DataError, match="refused 'delete from surfaces'.*reading statements only"):
         results.query("delete from surfaces", path)
     assert len(results.read("surfaces", path)) == len(SURFACES) * len(SEEDS)
+
+
+@pytest.mark.parametrize("statement", [
+    "VACUUM INTO '{dir}/copy.sqlite'",
+    "ATTACH 'file:{dir}/new.sqlite?mode=rwc' AS other",
+    "PRAGMA journal_mode = wal",
+    "PRAGMA user_version = 3",
+    "CREATE TABLE t (a)",
+    "CREATE TEMP TABLE t (a)",
+    "INSERT INTO surfaces DEFAULT VALUES",
+    "UPDATE surfaces SET seed = 0",
+    "DROP TABLE surfaces",
+    "WITH x AS (SELECT 1) DELETE FROM surfaces",
+    "SELECT load_extension('libfoo')",
+    "DETACH DATABASE main",
+    "REINDEX",
+    "ANALYZE",
+])
+def test_the_query_helper_refuses_every_statement_that_does_more_than_read(built, tmp_path, statement):
+    """An SQLite authorizer denies the statement before it runs: a DataError that names it,
+    no file made anywhere, the database unchanged."""
+    _, path = built
+    sql = statement.format(dir=tmp_path)
+    before, beside = path.read_bytes(), sorted(path.parent.iterdir())
+    with pytest.raises(DataError, match=r"refused .*; allowed: reading statements only"):
+        results.query(sql, path)
+    assert list(tmp_path.iterdir()) == []
+    assert sorted(path.parent.iterdir()) == beside
+    assert path.read_bytes() == before
+
+
+def test_reading_statements_pass_the_authorizer(built):
+    _, path = built
+    n = results.query("WITH RECURSIVE r(k) AS (SELECT 1 UNION ALL SELECT k + 1 FROM r WHERE k < 3) "
+                      "SELECT count(*) AS n, max(k) AS top, abs(-2) AS two FROM r", path)
+    assert n.iloc[0].tolist() == [3, 3, 2]
+    assert results.query("SELECT name FROM sqlite_master WHERE type = 'table'", path)["name"].size > 0
 
 
 def test_query_counts_and_binds_parameters(built):
