@@ -144,9 +144,7 @@ def pair_separation(geometry: GearGeometry, driving: ToothDeviations, driven: To
                 f"{name} deviations hold {deviations.cumulative_pitch.shape[0]} teeth; allowed: "
                 f"the gear's {teeth}"
             )
-    n = int(positions)
-    if n < 2:
-        raise ConfigError(f"positions = {positions!r}; allowed: an integer >= 2")
+    n = checks.integer("positions", positions, 2)
     s = np.linspace(geometry.s_A, geometry.s_E, n)
     roll = (s - geometry.s_A) / (geometry.s_E - geometry.s_A)
     period = hunting_period(z_p, z_g)
@@ -246,9 +244,7 @@ def loaded_transmission_error(system: GearSystem, separation: PairSeparation, *,
             f"PairSeparation is for {separation.teeth_driving}/{separation.teeth_driven} teeth; "
             f"allowed: the system's {g.driving.teeth}/{g.driven.teeth}"
         )
-    n = int(samples_per_period)
-    if n < 1:
-        raise ConfigError(f"samples_per_period = {samples_per_period!r}; allowed: an integer >= 1")
+    n = checks.integer("samples_per_period", samples_per_period, 1)
     f_total = system.static_mesh_force if mesh_force is None else checks.positive("mesh_force", mesh_force)
     u = np.arange(n) * (g.base_pitch / n)
     s, in_contact = pair_positions(g, u)  # (n, J)
