@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["interp_rows", "loglog_points", "interpolate_loglog"]
+__all__ = ["interp_last_axis", "interp_rows", "loglog_points", "interpolate_loglog"]
 
 
 def interp_rows(grid: NDArray[np.float64], rows: NDArray[np.float64],
@@ -29,6 +29,35 @@ def interp_rows(grid: NDArray[np.float64], rows: NDArray[np.float64],
     index = np.clip(np.searchsorted(grid, at, side="right") - 1, 0, grid.size - 2)
     weight = np.clip((at - grid[index]) / (grid[index + 1] - grid[index]), 0.0, 1.0)
     return rows[index] + weight[..., None] * (rows[index + 1] - rows[index])
+
+
+def interp_last_axis(grid: NDArray[np.float64], rows: NDArray[np.float64], x: NDArray[np.float64],
+                     clamp: bool) -> NDArray[np.float64]:
+    """Piecewise-linear value of each row of ``rows`` at its own ``x``, extrapolated above.
+
+    Parameters
+    ----------
+    grid : ndarray, shape (m,)
+        Increasing abscissae of the last axis of ``rows`` (e.g. pair deflections, m).
+    rows : ndarray, shape (..., m)
+        One curve per leading index.
+    x : ndarray, shape (...)
+        Where to read each curve (same leading shape as ``rows``). Below ``grid[0]`` the
+        first value is held.
+    clamp : bool
+        Hold the last value above ``grid[-1]`` (True) or continue the last cell's line.
+
+    Returns
+    -------
+    ndarray, shape (...)
+    """
+    idx = np.clip(np.searchsorted(grid, x, side="right") - 1, 0, grid.size - 2)
+    b = np.maximum((x - grid[idx]) / (grid[idx + 1] - grid[idx]), 0.0)
+    if clamp:
+        b = np.minimum(b, 1.0)
+    lo = np.take_along_axis(rows, idx[..., None], axis=-1)[..., 0]
+    hi = np.take_along_axis(rows, idx[..., None] + 1, axis=-1)[..., 0]
+    return lo + b * (hi - lo)
 
 
 def loglog_points(x: NDArray[np.float64], y: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:

@@ -45,7 +45,7 @@ from roughgear.dynamics.system import GearSystem
 from roughgear.errors import ConfigError
 from roughgear.gear.geometry import GearGeometry, hunting_period, pair_positions, tooth_identity
 from roughgear.gear.iso1328 import ToothDeviations
-from roughgear.interpolate import interp_rows
+from roughgear.interpolate import interp_last_axis, interp_rows
 
 __all__ = [
     "LoadedTransmissionError",
@@ -193,17 +193,14 @@ class LoadedTransmissionError:
 
 def _pair_forces(cols: NDArray[np.float64], deflection: NDArray[np.float64],
                  approach: NDArray[np.float64]) -> NDArray[np.float64]:
-    """F_j at pair deflections ``approach`` (any shape (..., J)); 0 at or below zero.
+    """F_j at pair deflections ``approach`` (shape (..., J)); 0 at or below zero.
 
-    ``cols`` (..., J, n_d) holds each pair's force curve on the grid ``deflection``;
-    linear in each cell, extrapolated linearly beyond the last node.
+    ``cols`` (..., J, n_d) holds each pair's force curve on the grid ``deflection``,
+    read as :func:`roughgear.dynamics.statics.quasi_static_mesh` reads it (linear in each
+    cell, continued linearly beyond the last node).
     """
-    d = np.maximum(approach, 0.0)
-    idx = np.clip(np.searchsorted(deflection, d, side="right") - 1, 0, deflection.size - 2)
-    lo = np.take_along_axis(cols, idx[..., None], axis=-1)[..., 0]
-    hi = np.take_along_axis(cols, idx[..., None] + 1, axis=-1)[..., 0]
-    weight = (d - deflection[idx]) / (deflection[idx + 1] - deflection[idx])
-    return np.where(approach > 0.0, lo + weight * (hi - lo), 0.0)
+    force = interp_last_axis(deflection, cols, np.maximum(approach, 0.0), clamp=False)
+    return np.where(approach > 0.0, force, 0.0)
 
 
 def loaded_transmission_error(system: GearSystem, separation: PairSeparation, *,

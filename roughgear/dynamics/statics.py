@@ -19,7 +19,7 @@ from roughgear.dynamics.system import GearSystem
 from roughgear.dynamics.tables import mesh_potential_energy
 from roughgear.errors import ConfigError
 from roughgear.gear.geometry import pair_positions
-from roughgear.interpolate import interp_rows
+from roughgear.interpolate import interp_last_axis, interp_rows
 
 __all__ = [
     "QuasiStaticMesh",
@@ -61,19 +61,6 @@ class QuasiStaticMesh:
     mesh_stiffness_secant: NDArray[np.float64]
     pair_force: NDArray[np.float64]
     pairs_in_contact: NDArray[np.int64]
-
-
-def _interp_columns(
-    grid: NDArray[np.float64], rows: NDArray[np.float64], x: NDArray[np.float64], clamp: bool
-) -> NDArray[np.float64]:
-    """Piecewise-linear value of each row at x (same leading shape), extrapolated above."""
-    idx = np.clip(np.searchsorted(grid, x, side="right") - 1, 0, grid.size - 2)
-    b = np.maximum((x - grid[idx]) / (grid[idx + 1] - grid[idx]), 0.0)
-    if clamp:
-        b = np.minimum(b, 1.0)
-    lo = np.take_along_axis(rows, idx[..., None], axis=-1)[..., 0]
-    hi = np.take_along_axis(rows, idx[..., None] + 1, axis=-1)[..., 0]
-    return lo + b * (hi - lo)
 
 
 def quasi_static_mesh(
@@ -133,8 +120,8 @@ def quasi_static_mesh(
     lam = d0 + (f_total - lo) / np.where(hi > lo, hi - lo, 1.0) * (d1 - d0)
     tangent_cols = interp_rows(table.position, table.tangent_stiffness(), s)
     lam_pairs = np.broadcast_to(lam[:, None], s.shape)
-    k_pairs = _interp_columns(table.deflection, tangent_cols, lam_pairs, clamp=True)
-    f_pairs = _interp_columns(table.deflection, cols, lam_pairs, clamp=False)
+    k_pairs = interp_last_axis(table.deflection, tangent_cols, lam_pairs, clamp=True)
+    f_pairs = interp_last_axis(table.deflection, cols, lam_pairs, clamp=False)
     k = np.sum(k_pairs * in_contact, axis=1)
     return QuasiStaticMesh(
         mesh_position=u,

@@ -148,9 +148,9 @@ def test_same_config_gives_bit_identical_files_at_every_stage(completed_run, tmp
     """
     workdir = tmp_path / "run"
     shutil.copytree(completed_run, workdir, symlinks=True)
-    targets = sorted(str(path.relative_to(workdir)) for pattern in RERUN_PATTERNS
-                     for path in (workdir / "results").glob(pattern))
-    assert len(targets) >= len(RERUN_PATTERNS)
+    matches = {pattern: sorted((workdir / "results").glob(pattern)) for pattern in RERUN_PATTERNS}
+    assert all(matches.values()), [pattern for pattern, found in matches.items() if not found]
+    targets = sorted(str(path.relative_to(workdir)) for found in matches.values() for path in found)
     for target in targets:
         (workdir / target).unlink()
     snakemake(workdir, *targets, "--cores", "2", "--configfile", "study.yaml")  # deleted: so rewritten
