@@ -100,6 +100,12 @@ class ModelArrays(NamedTuple):
         Grids of the secant-stiffness table [m], [N] (a 2-node dummy when unused).
     secant_stiffness : numpy.ndarray, shape (n_position, n_force)
         Pair secant stiffness [N/m].
+    separation_position : numpy.ndarray, shape (n_e,)
+        Position grid of the no-load separations [m] (a 2-node dummy without deviations).
+    separation : numpy.ndarray, shape (H, n_e)
+        No-load separation e of the pair that entered at A at the start of mesh period c
+        of a hunting period (row c) [m] (:class:`roughgear.dynamics.deviations.PairSeparation`;
+        a 1 x 2 dummy of zeros without deviations, never read then).
     """
 
     inverse_mass: NDArray[np.float64]
@@ -118,6 +124,8 @@ class ModelArrays(NamedTuple):
     secant_position: NDArray[np.float64]
     secant_force: NDArray[np.float64]
     secant_stiffness: NDArray[np.float64]
+    separation_position: NDArray[np.float64]
+    separation: NDArray[np.float64]
 
 
 class StepGrid(NamedTuple):
@@ -228,6 +236,8 @@ class _TableLookup(NamedTuple):
     secant_position_inverse_step: float
     secant_force_uniform: bool
     secant_force_inverse_step: float
+    separation_uniform: bool
+    separation_inverse_step: float
 
 
 def _table_lookup(model: ModelArrays) -> _TableLookup:
@@ -236,6 +246,7 @@ def _table_lookup(model: ModelArrays) -> _TableLookup:
         *_grid_info(model.table_deflection),
         *_grid_info(model.secant_position),
         *_grid_info(model.secant_force),
+        *_grid_info(model.separation_position),
     )
 
 
@@ -249,6 +260,9 @@ class _RunPlan(NamedTuple):
     n_output: int
     output_interval: float  # 1 / output rate [s]
     tolerance: float  # relative tolerance of the steady-state criterion
+    separations: bool  # pairs have no-load separations (ModelArrays.separation is read)
+    first_period: int  # mesh period of the hunting period at t = 0 (row offset)
+    steady_lag: int  # periods between the two per-period RMS values compared (1, or H)
 
 
 class _Samples(NamedTuple):
@@ -259,6 +273,7 @@ class _Samples(NamedTuple):
     mesh_position: NDArray[np.float64]  # (n,), u [m]
     pairs_in_contact: NDArray[np.int64]  # (n,)
     secant_stiffness_sum: NDArray[np.float64]  # (n,), lagged sum_j k_j; < 0: table coupling
+    period: NDArray[np.int64]  # (n,), mesh period since t = 0 plus first_period
 
 
 class _StepRecord(NamedTuple):
@@ -484,12 +499,16 @@ def _run(y0, force_prev0, model, lookup, grid, plan, samples, record):
     dt1 = t_exit / n1 if n1 > 0 else 0.0
     dt2 = (t_m - t_exit) / n2
     update = plan.update
+    separations = plan.separations
+    first_period = plan.first_period
+    lag = plan.steady_lag
 
     out_x = samples.displacement
     out_v = samples.velocity
     out_u = samples.mesh_position
     out_pairs = samples.pairs_in_contact
     out_kupd = samples.secant_stiffness_sum
+    out_period = samples.period
     discard_rms = record.discard_rms
     y_record = record.state_record_start
     y_end = record.state_end
@@ -520,6 +539,13 @@ def _run(y0, force_prev0, model, lookup, grid, plan, samples, record):
     sfor0 = sfor[0]
     sfor_last = sfor[n_sfor - 1]
     d_max = tdef[n_tdef - 1]
+    epos = model.separation_position
+    etab = model.separation
+    n_epos = epos.shape[0]
+    epos0 = epos[0]
+    n_hunt = etab.shape[0]
+    e_uniform = lookup.separation_uniform
+    e_inv = lookup.separation_inverse_step
     zero = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 
     x = _tuple6(y0[:6])
@@ -532,15 +558,17 @@ def _run(y0, force_prev0, model, lookup, grid, plan, samples, record):
     kpair = np.zeros(n_cand)
     cell_i = np.zeros(n_cand, dtype=np.int64)
     cell_a = np.zeros(n_cand)
+    sep = np.zeros(n_cand)  # e_j of the pairs at the current stage position
+    e_min = 0.0  # smallest e_j in contact (0 without separations)
+    e_min0 = 0.0
     lam_end = 0.0
+    e_min_end = 0.0
     force_end = 0.0
     force0 = 0.0
     lam0 = 0.0
 
     discarded = 0
     converged_runs = 0
-    rms_prev_x = -1.0
-    rms_prev_y = -1.0
     loss_steps = 0
     beyond_steps = 0
     io = 0
@@ -579,6 +607,7 @@ def _run(y0, force_prev0, model, lookup, grid, plan, samples, record):
                     a1 = a_end
                     force0 = force_end
                     lam0 = lam_end
+                    e_min0 = e_min_end
                     kx = v
                     kv = a_end
                     sx = v
@@ -618,6 +647,22 @@ def _run(y0, force_prev0, model, lookup, grid, plan, samples, record):
                                 ip, ap = _search(tpos, sj)
                             cell_i[j] = ip
                             cell_a[j] = min(max(ap, 0.0), 1.0)
+                        if separations:
+                            # e_j of the pair that entered at A j periods ago (row of the
+                            # hunting period), linear in s on its grid, clamped at the ends
+                            e_min = np.inf
+                            for j in range(n_pairs):
+                                sj = s_a + us + j * p_b
+                                if e_uniform:
+                                    ie, ae = _uniform_cell((sj - epos0) * e_inv, n_epos)
+                                else:
+                                    ie, ae = _search(epos, sj)
+                                ae = min(max(ae, 0.0), 1.0)
+                                row = (first_period + period - j) % n_hunt
+                                ej = etab[row, ie] + ae * (etab[row, ie + 1] - etab[row, ie])
+                                sep[j] = ej
+                                if ej < e_min:
+                                    e_min = ej
                     lam = _dot(b, xs)
                     lamd = _dot(b, vs)
                     f_el = 0.0
@@ -642,7 +687,23 @@ def _run(y0, force_prev0, model, lookup, grid, plan, samples, record):
                             if st == 4:
                                 kpair[j] = kj
                             k_upd += kj
-                    if lam > 0.0:
+                    if separations:
+                        # pair j is compressed by lambda - e_j (sheet Section 3)
+                        if lam > e_min:
+                            for j in range(n_pairs):
+                                dj = lam - sep[j]
+                                if dj > 0.0:
+                                    if t_def_uniform:
+                                        jd, bd = _uniform_cell(dj * t_def_inv, n_tdef)
+                                    else:
+                                        jd, bd = _search(tdef, dj)
+                                    ip = cell_i[j]
+                                    ap = cell_a[j]
+                                    f0 = tforce[ip, jd] + bd * (tforce[ip, jd + 1] - tforce[ip, jd])
+                                    f1 = tforce[ip + 1, jd] + bd * (tforce[ip + 1, jd + 1]
+                                                                    - tforce[ip + 1, jd])
+                                    f_el += f0 + ap * (f1 - f0)
+                    elif lam > 0.0:
                         if update:
                             f_el = k_upd * lam
                         else:
@@ -657,12 +718,14 @@ def _run(y0, force_prev0, model, lookup, grid, plan, samples, record):
                                 f1 = tforce[ip + 1, jd] + bd * (tforce[ip + 1, jd + 1]
                                                                 - tforce[ip + 1, jd])
                                 f_el += f0 + ap * (f1 - f0)
-                    f = dynamic_mesh_force(f_el, lam, lamd, c_m)
+                    # in contact while the first pair touches: lambda > min_j e_j
+                    f = dynamic_mesh_force(f_el, lam - e_min, lamd, c_m)
                     acc = _accelerations(xs, vs, f, minv, kb, cb, b, load)
                     if st == 0:
                         a1 = acc
                         force0 = f
                         lam0 = lam
+                        e_min0 = e_min
                     if st < 4:
                         w = 2.0 if (st == 1 or st == 2) else 1.0
                         sx = _axpy(sx, w, vs)
@@ -675,9 +738,10 @@ def _run(y0, force_prev0, model, lookup, grid, plan, samples, record):
                         a_end = acc
                         force_end = f
                         lam_end = lam
+                        e_min_end = e_min
                 sum_x += a1[0] * a1[0] * dt
                 sum_y += a1[1] * a1[1] * dt
-                if lam0 > d_max:
+                if lam0 - e_min0 > d_max:
                     beyond_steps += 1
                 if recording:
                     if force0 <= 0.0:
@@ -699,6 +763,7 @@ def _run(y0, force_prev0, model, lookup, grid, plan, samples, record):
                             out_v[io, i] = vo[i]
                         out_u[io] = v_mesh * tau_out
                         out_pairs[io] = n_pairs
+                        out_period[io] = first_period + period
                         if update:
                             out_kupd[io] = _secant_sum(v_mesh * tau_out, n_pairs, fprev, model,
                                                        lookup)
@@ -732,16 +797,18 @@ def _run(y0, force_prev0, model, lookup, grid, plan, samples, record):
         rms_y = math.sqrt(sum_y / t_m)
         discard_rms[discarded, 0] = rms_x
         discard_rms[discarded, 1] = rms_y
-        discarded += 1
-        if rms_prev_x >= 0.0:
+        if discarded >= lag:
+            # the same phase of the excitation ``lag`` periods earlier: the previous period
+            # (mesh-periodic excitation) or the previous hunting period (deviations)
+            rms_prev_x = discard_rms[discarded - lag, 0]
+            rms_prev_y = discard_rms[discarded - lag, 1]
             ok_x = abs(rms_x - rms_prev_x) <= tol * rms_prev_x + 1e-12
             ok_y = abs(rms_y - rms_prev_y) <= tol * rms_prev_y + 1e-12
             if ok_x and ok_y:
                 converged_runs += 1
             else:
                 converged_runs = 0
-        rms_prev_x = rms_x
-        rms_prev_y = rms_y
+        discarded += 1
         if (discarded >= min_discard and converged_runs >= 2) or discarded >= max_discard:
             recording = True
             for i in range(6):
@@ -754,12 +821,82 @@ def _run(y0, force_prev0, model, lookup, grid, plan, samples, record):
 
 
 @numba.njit(**_JIT)
+def _evaluate_separated(samples, model, lookup, out):
+    """:func:`_evaluate` with each pair's no-load separation (table coupling only).
+
+    Pair j is compressed by lambda - e_j; the tangent sums dF_j/d delta of the pairs with
+    lambda > e_j, the secant is sum_j F_j / (lambda - min_j e_j) (the deflection since the
+    first pair touched; sum_j F_j / lambda without separations).
+    """
+    tpos = model.table_position
+    tdef = model.table_deflection
+    tforce = model.table_force
+    ttan = model.table_tangent
+    epos = model.separation_position
+    etab = model.separation
+    minv, kb, cb, b, load = _diagonals(model)
+    n_tpos = tpos.shape[0]
+    n_tdef = tdef.shape[0]
+    n_hunt = etab.shape[0]
+    for io in range(samples.displacement.shape[0]):
+        x = _tuple6(samples.displacement[io])
+        v = _tuple6(samples.velocity[io])
+        u = samples.mesh_position[io]
+        lam = _dot(b, x)
+        lamd = _dot(b, v)
+        f_el = 0.0
+        ktan = 0.0
+        e_min = np.inf
+        n_pairs = samples.pairs_in_contact[io]
+        for j in range(n_pairs):
+            sj = model.s_A + u + j * model.base_pitch
+            if lookup.separation_uniform:
+                ie, ae = _uniform_cell((sj - epos[0]) * lookup.separation_inverse_step,
+                                       epos.shape[0])
+            else:
+                ie, ae = _search(epos, sj)
+            ae = min(max(ae, 0.0), 1.0)
+            row = (samples.period[io] - j) % n_hunt
+            ej = etab[row, ie] + ae * (etab[row, ie + 1] - etab[row, ie])
+            e_min = min(e_min, ej)
+            dj = lam - ej
+            if dj > 0.0:
+                if lookup.deflection_uniform:
+                    jd, bd = _uniform_cell(dj * lookup.deflection_inverse_step, n_tdef)
+                else:
+                    jd, bd = _search(tdef, dj)
+                bt = min(bd, 1.0)
+                if lookup.position_uniform:
+                    ip, ap = _uniform_cell((sj - tpos[0]) * lookup.position_inverse_step, n_tpos)
+                else:
+                    ip, ap = _search(tpos, sj)
+                ap = min(max(ap, 0.0), 1.0)
+                f0 = tforce[ip, jd] + bd * (tforce[ip, jd + 1] - tforce[ip, jd])
+                f1 = tforce[ip + 1, jd] + bd * (tforce[ip + 1, jd + 1] - tforce[ip + 1, jd])
+                f_el += f0 + ap * (f1 - f0)
+                g0 = ttan[ip, jd] + bt * (ttan[ip, jd + 1] - ttan[ip, jd])
+                g1 = ttan[ip + 1, jd] + bt * (ttan[ip + 1, jd + 1] - ttan[ip + 1, jd])
+                ktan += g0 + ap * (g1 - g0)
+        gap = lam - e_min
+        f = dynamic_mesh_force(f_el, gap, lamd, model.mesh_damping)
+        acc = _accelerations(x, v, f, minv, kb, cb, b, load)
+        for i in range(6):
+            out.acceleration[io, i] = acc[i]
+        out.mesh_force[io] = f
+        out.transmission_error[io] = lam
+        out.mesh_stiffness[io] = ktan
+        out.mesh_stiffness_secant[io] = f_el / gap if gap > 0.0 else 0.0
+        out.contact_lost[io] = f <= 0.0
+
+
+@numba.njit(**_JIT)
 def _evaluate(samples, model, lookup, out):
     """Equations of motion at the sampled states: Xdd, F_mesh, lambda, k_tangent, k_secant.
 
     ``samples`` (:class:`_Samples`) in, ``out`` (:class:`_Evaluation`) filled in place. A
     secant stiffness sum < 0 selects the table coupling; otherwise it is the summed lagged
     secant stiffness (update coupling) and the elastic mesh force is that sum times lambda.
+    Without separations only (:func:`_evaluate_separated` otherwise).
     """
     out_x = samples.displacement
     out_v = samples.velocity
@@ -830,6 +967,8 @@ def compiled_rhs(
     mesh_position: float,
     n_pairs: int,
     secant_stiffness_sum: float | None = None,
+    *,
+    period: int | None = None,
 ) -> tuple[NDArray[np.float64], float, float]:
     """Evaluate the compiled equations of motion once (for tests and checks).
 
@@ -846,6 +985,9 @@ def compiled_rhs(
     secant_stiffness_sum : float or None, optional
         None for the table coupling; otherwise the summed secant stiffness of the update
         coupling [N/m].
+    period : int or None, optional
+        Mesh period of the hunting period (pair j entered at A in period ``period - j``):
+        evaluate with the pairs' no-load separations of ``model``; None: without them.
 
     Returns
     -------
@@ -862,9 +1004,13 @@ def compiled_rhs(
         mesh_position=np.array([float(mesh_position)]),
         pairs_in_contact=np.array([int(n_pairs)], dtype=np.int64),
         secant_stiffness_sum=np.array([k_upd]),
+        period=np.array([0 if period is None else int(period)], dtype=np.int64),
     )
     out = _evaluation(1)
-    _evaluate(samples, model, _table_lookup(model), out)
+    if period is None:
+        _evaluate(samples, model, _table_lookup(model), out)
+    else:
+        _evaluate_separated(samples, model, _table_lookup(model), out)
     derivative = np.concatenate([y[0, 6:], out.acceleration[0]])
     return derivative, float(out.mesh_force[0]), float(out.transmission_error[0])
 
@@ -882,6 +1028,9 @@ def integrate(
     output_rate: float,
     n_output: int,
     tolerance: float,
+    separations: bool = False,
+    first_period: int = 0,
+    steady_lag: int = 1,
 ) -> tuple[int, int, IntegrationResult]:
     """Run the compiled RK4 integration (no checks; :func:`~roughgear.dynamics.simulate` checks).
 
@@ -907,6 +1056,13 @@ def integrate(
         Output samples (all inside the recorded periods).
     tolerance : float
         Relative tolerance of the steady-state criterion.
+    separations : bool, optional
+        Whether the pairs have the no-load separations of ``model`` (table coupling only).
+    first_period : int, optional
+        Mesh period of the hunting period at t = 0.
+    steady_lag : int, optional
+        Periods between the per-period RMS values the steady-state criterion compares: 1
+        for a mesh-periodic excitation, the hunting period with separations.
 
     Returns
     -------
@@ -926,6 +1082,9 @@ def integrate(
         n_output=int(n_output),
         output_interval=1.0 / output_rate,
         tolerance=float(tolerance),
+        separations=bool(separations),
+        first_period=int(first_period),
+        steady_lag=int(steady_lag),
     )
     samples = _Samples(
         displacement=np.empty((n_output, 6)),
@@ -933,6 +1092,7 @@ def integrate(
         mesh_position=np.empty(n_output),
         pairs_in_contact=np.empty(n_output, dtype=np.int64),
         secant_stiffness_sum=np.empty(n_output),
+        period=np.empty(n_output, dtype=np.int64),
     )
     record = _StepRecord(
         discard_rms=np.zeros((max(max_discard, 1), 2)),
@@ -946,7 +1106,10 @@ def integrate(
     )
     out = _evaluation(n_output)
     if run.status == _OK:
-        _evaluate(samples, model, lookup, out)
+        if separations:
+            _evaluate_separated(samples, model, lookup, out)
+        else:
+            _evaluate(samples, model, lookup, out)
     discarded = int(run.periods_discarded)
     result = IntegrationResult(
         acceleration=out.acceleration,
@@ -981,7 +1144,8 @@ _dynamic_mesh_force_python = dynamic_mesh_force.py_func
 class ReferenceRightHandSide:
     """Pure-Python right-hand side of the same model, ``f(t, y)`` for scipy's ``solve_ivp``.
 
-    Table coupling only. The mesh position comes from the time as in the compiled kernel
+    Table coupling only, with or without the pairs' no-load separations. The mesh position
+    comes from the time as in the compiled kernel
     (u = p_b frac(t / T_m); pair j in contact for s_A <= s_j < s_E, right-continuous at the
     switching instants), interpolation is the same bilinear rule. Written with Python floats
     and lists, the fastest plain-Python form.
@@ -992,9 +1156,15 @@ class ReferenceRightHandSide:
         Model arrays.
     mesh_period : float
         T_m [s].
+    separations : bool, optional
+        Whether pair j is compressed by lambda - e_j with the no-load separations of
+        ``model`` (the mesh then touches while lambda > min_j e_j).
+    first_period : int, optional
+        Mesh period of the hunting period at t = 0.
     """
 
-    def __init__(self, model: ModelArrays, mesh_period: float) -> None:
+    def __init__(self, model: ModelArrays, mesh_period: float, *, separations: bool = False,
+                 first_period: int = 0) -> None:
         self._minv = [float(v) for v in model.inverse_mass]
         self._kb = [float(v) for v in model.bearing_stiffness]
         self._cb = [float(v) for v in model.bearing_damping]
@@ -1008,6 +1178,20 @@ class ReferenceRightHandSide:
         self._force = [[float(v) for v in row] for row in model.table_force]
         self._t_m = float(mesh_period)
         self._n_cand = math.floor((self._s_e - self._s_a) / self._p_b) + 1
+        self._separations = bool(separations)
+        self._first_period = int(first_period)
+        self._epos = [float(v) for v in model.separation_position]
+        self._etab = [[float(v) for v in row] for row in model.separation]
+
+    def separation(self, period: int, pair: int, s: float) -> float:
+        """e of candidate pair ``pair`` in mesh period ``period`` at position s [m] (0 without)."""
+        if not self._separations:
+            return 0.0
+        pos = self._epos
+        row = self._etab[(period - pair) % len(self._etab)]
+        i = min(max(bisect.bisect_right(pos, s) - 1, 0), len(pos) - 2)
+        a = min(max((s - pos[i]) / (pos[i + 1] - pos[i]), 0.0), 1.0)
+        return row[i] + a * (row[i + 1] - row[i])
 
     def pair_force(self, s: float, lam: float) -> float:
         """Bilinear pair force at position s [m] and deflection lam > 0 [m] [N]."""
@@ -1028,16 +1212,20 @@ class ReferenceRightHandSide:
         lamd = (b[0] * y[6] + b[1] * y[7] + b[2] * y[8] + b[3] * y[9] + b[4] * y[10]
                 + b[5] * y[11])
         elastic = 0.0
-        if lam > 0.0:
-            # mesh phase, snapped so that an instant within rounding of a period start counts
-            # as that start (the pair entering at A is in contact there, as in the kernel)
-            phase = t / self._t_m
-            u = self._p_b * max(phase - math.floor(phase + 1e-9), 0.0)
-            for j in range(self._n_cand):
-                s = self._s_a + u + j * self._p_b
-                if self._s_a <= s < self._s_e:
-                    elastic += self.pair_force(s, lam)
-        return _dynamic_mesh_force_python(elastic, lam, lamd, self._cm)
+        # mesh phase, snapped so that an instant within rounding of a period start counts
+        # as that start (the pair entering at A is in contact there, as in the kernel)
+        phase = t / self._t_m
+        period = math.floor(phase + 1e-9)
+        u = self._p_b * max(phase - period, 0.0)
+        e_min = math.inf if self._separations else 0.0
+        for j in range(self._n_cand):
+            s = self._s_a + u + j * self._p_b
+            if self._s_a <= s < self._s_e:
+                e = self.separation(self._first_period + period, j, s)
+                e_min = min(e_min, e)
+                if lam - e > 0.0:
+                    elastic += self.pair_force(s, lam - e)
+        return _dynamic_mesh_force_python(elastic, lam - e_min, lamd, self._cm)
 
     def __call__(self, t: float, y: NDArray[np.float64]) -> list[float]:
         """State derivative (Xd, Xdd) at time t [s]."""

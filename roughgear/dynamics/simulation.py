@@ -28,6 +28,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from roughgear import checks
 from roughgear.dynamics import integrator as _integ
+from roughgear.dynamics.deviations import PairSeparation
 from roughgear.dynamics.statics import mean_mesh_stiffness, natural_frequencies, static_equilibrium
 from roughgear.dynamics.system import DOF_NAMES, GearSystem
 from roughgear.errors import ConfigError, NumericalError
@@ -147,6 +148,11 @@ class DynamicResult:
     state_record_start, state_end : numpy.ndarray, shape (12,)
         Step-grid (X, Xd) at the start of the recording and at the end of the run (both
         at mesh position u = 0).
+    hunting_period : int
+        H = lcm(z_p, z_g) if the pairs had no-load separations (flank deviations), else 0.
+    record_start_period : int
+        Mesh period of the hunting period at the first recorded sample (0 without
+        separations).
     """
 
     time: NDArray[np.float64]
@@ -177,6 +183,8 @@ class DynamicResult:
     discard_rms: NDArray[np.float64] = field(repr=False)
     state_record_start: NDArray[np.float64] = field(repr=False)
     state_end: NDArray[np.float64] = field(repr=False)
+    hunting_period: int = 0
+    record_start_period: int = 0
 
     def dof(self, name: str) -> NDArray[np.float64]:
         """Acceleration column of one degree of freedom, by name from :data:`DOF_NAMES`."""
@@ -184,7 +192,8 @@ class DynamicResult:
         return self.acceleration[:, DOF_NAMES.index(name)]
 
 
-def model_arrays(system: GearSystem, mesh_damping: float) -> _integ.ModelArrays:
+def model_arrays(system: GearSystem, mesh_damping: float,
+                 separation: PairSeparation | None = None) -> _integ.ModelArrays:
     """The arrays the compiled kernel takes, from a system and its mesh damping c_m.
 
     Parameters
@@ -193,12 +202,15 @@ def model_arrays(system: GearSystem, mesh_damping: float) -> _integ.ModelArrays:
         The system.
     mesh_damping : float
         c_m [N s/m] (:func:`simulate` uses 2 zeta_m sqrt(k_mean m_e)).
+    separation : PairSeparation or None, optional
+        No-load separation of every pair of a hunting period (flank deviations).
 
     Returns
     -------
     roughgear.dynamics.integrator.ModelArrays
         Diagonals of M^-1, K_b, C_b, the vectors b and T, the contact path and both tables
-        (a 2-node dummy secant table when the system has none).
+        (a 2-node dummy secant table when the system has none, a 1 x 2 table of zero
+        separations without deviations).
     """
     g = system.geometry
     table = system.pair_force
@@ -225,6 +237,8 @@ def model_arrays(system: GearSystem, mesh_damping: float) -> _integ.ModelArrays:
         secant_position=c(spos),
         secant_force=c(sfor),
         secant_stiffness=c(ssec),
+        separation_position=c(np.array([0.0, 1.0]) if separation is None else separation.position),
+        separation=c(np.zeros((1, 2)) if separation is None else separation.separation),
     )
 
 
@@ -259,6 +273,7 @@ def simulate(
     output_rate: float = 50_000.0,
     steady_state_tolerance: float = 1e-3,
     initial_state: ArrayLike | None = None,
+    separation: PairSeparation | None = None,
 ) -> DynamicResult:
     """Integrate the 6-DOF gear model to steady state and record its response.
 
@@ -290,6 +305,10 @@ def simulate(
     initial_state : array_like or None, optional
         (X, Xd), shape (12,), at t = 0 (a pair entering at A); default the static
         equilibrium there.
+    separation : PairSeparation or None, optional
+        No-load separation e_j of every pair of a hunting period, from the flank deviations
+        of both gears (:func:`~roughgear.dynamics.deviations.pair_separation`); t = 0 is the
+        start of its mesh period 0. Table coupling only. None (default): no deviations.
 
     Returns
     -------
@@ -351,6 +370,16 @@ def simulate(
         accelerations, mesh force and stiffness come from the model at that instant, never
         from differencing, and a pair entry or exit between two samples appears at the
         right instant instead of being smeared over a step.
+    12. Flank deviations (``separation``; reference sheet "grade deviations and rough
+        mesh", Section 3): pair j, which entered at A in mesh period c, is compressed by
+        lambda - e_c(s_j) and carries F_j(s_j, lambda - e_c) while that is positive;
+        F_mesh = max(sum_j F_j + c_m lambdad, 0) while lambda > min_j e_j (the mesh touches),
+        else 0. All e = 0 gives the same numbers as no separation. The excitation then
+        repeats after the hunting period H, not after one mesh period, so the steady-state
+        criterion of note 9 compares each period with the same period one hunting period
+        earlier (at least H + 2 discarded periods when the discard has a range; a fixed
+        discard is taken as given). c_m, the step rule and the initial state are those of
+        the mesh without deviations.
     11. Update coupling (sheet Section 5.4, one-step-lagged variant): in each step pair j
         uses k_j = k_sec(s_j, F_j^n) from the StiffnessForceTable, s_j at each RK stage and
         F_j^n its elastic force at the end of the previous step; F_mesh = sum_j k_j lambda +
@@ -367,6 +396,27 @@ def simulate(
             "coupling='update' needs GearSystem.stiffness_force; allowed: a StiffnessForceTable"
         )
     min_discard, max_discard = _discard_bounds(mesh_periods_discard)
+    hunting = 0
+    if separation is not None:
+        checks.instance("separation", separation, PairSeparation)
+        g = system.geometry
+        if (separation.teeth_driving, separation.teeth_driven) != (g.driving.teeth, g.driven.teeth):
+            raise ConfigError(
+                f"separation is for {separation.teeth_driving}/{separation.teeth_driven} teeth; "
+                f"allowed: the system's {g.driving.teeth}/{g.driven.teeth}"
+            )
+        if coupling != "table":
+            raise ConfigError(
+                f"coupling={coupling!r} with flank deviations; allowed: 'table' (the update "
+                "coupling has no separations)"
+            )
+        hunting = separation.hunting_period
+        if min_discard < max_discard and max_discard < hunting + 2:
+            raise ConfigError(
+                f"mesh_periods_discard={(min_discard, max_discard)!r} with flank deviations; "
+                f"allowed: a maximum >= {hunting + 2} (the steady-state criterion compares "
+                f"periods one hunting period of {hunting} apart), or a fixed number"
+            )
     n_record = checks.integer("mesh_periods_record", mesh_periods_record, 1)
     checks.instance("step_rule", step_rule, StepRule)
     rate = checks.positive("output_rate", output_rate, unit="Hz")
@@ -412,12 +462,13 @@ def simulate(
             raise ConfigError(
                 f"initial_state has shape {y0.shape}; allowed: 12 finite values (X, Xd)"
             )
-    model = model_arrays(system, mesh_damping)
+    model = model_arrays(system, mesh_damping, separation)
     status, failed, raw = _integ.integrate(
         model, grid, y0, static.pair_force,
         coupling=_integ.COUPLING_TABLE if coupling == "table" else _integ.COUPLING_UPDATE,
         min_discard=min_discard, max_discard=max_discard, record_periods=n_record,
         output_rate=rate, n_output=n_out, tolerance=tolerance,
+        separations=separation is not None, steady_lag=hunting if hunting else 1,
     )
     if status != 0:
         raise NumericalError(
@@ -473,4 +524,6 @@ def simulate(
         discard_rms=raw.discard_rms,
         state_record_start=raw.state_record_start,
         state_end=raw.state_end,
+        hunting_period=hunting,
+        record_start_period=raw.periods_discarded % hunting if hunting else 0,
     )

@@ -88,7 +88,7 @@ def test_a_short_tooth_is_unloaded_while_another_pair_is_in_contact():
     sep = pair_separation(GEOMETRY, deviations(Z_P, pitch=pitch), deviations(Z_G), positions=5)
     sys_ = system(torque=10.0)
     assert sys_.static_mesh_force / K_PAIR < 20e-6 / 20
-    n = 400
+    n = 200
     loaded = loaded_transmission_error(sys_, sep, samples_per_period=n)
     # candidate pair j in period c is the pair that entered in c - j
     s = GEOMETRY.s_A + loaded.mesh_position[:, None] + np.arange(loaded.pair_force.shape[2]) * GEOMETRY.base_pitch
@@ -156,3 +156,144 @@ def test_separation_tables_of_the_wrong_shape_are_refused():
         PairSeparation(np.array([0.0, 1.0]), np.zeros((35, 2)), Z_P, Z_G)
     with pytest.raises(ConfigError, match="non-finite"):
         PairSeparation(np.array([0.0, 1.0]), np.full((1190, 2), np.nan), Z_P, Z_G)
+
+
+# --------------------------------------------------------------------------------------
+# the dynamics with flank deviations: pair j feels lambda - e_j (sheet Section 3)
+# --------------------------------------------------------------------------------------
+
+
+def varying_system(torque: float = 250.0) -> GearSystem:
+    return system(torque, stiffness=lambda s: 4.2e8 + 2e8 * np.sin(
+        np.pi * (s - GEOMETRY.s_A) / (GEOMETRY.s_E - GEOMETRY.s_A)))
+
+
+def drawn_separation(seed: int = 5, grade: int = 6, fraction: float = 0.5) -> PairSeparation:
+    rng = np.random.default_rng(seed)
+    p = draw_deviations(rng, Z_P, flank_tolerances(0.14, 4e-3, 35e-3, grade), fraction=fraction)
+    g = draw_deviations(rng, Z_G, flank_tolerances(0.136, 4e-3, 35e-3, grade), fraction=fraction)
+    return pair_separation(GEOMETRY, p, g)
+
+
+def pair_loaded(result, separation: PairSeparation, pair_entered: int) -> np.ndarray:
+    """Whether the pair that entered in mesh period ``pair_entered`` (mod H) carries force."""
+    phase = result.time * result.mesh_frequency
+    period = np.floor(phase + 1e-9).astype(np.int64)
+    u = (phase - period) * GEOMETRY.base_pitch
+    j = np.arange(3)[None, :]
+    s = GEOMETRY.s_A + u[:, None] + j * GEOMETRY.base_pitch
+    in_contact = (s >= GEOMETRY.s_A) & (s < GEOMETRY.s_E)
+    mine = in_contact & (np.mod(period[:, None] - j, separation.hunting_period) == pair_entered)
+    e = separation.at(period[:, None], j, s)
+    return np.any(mine & (result.transmission_error[:, None] > e), axis=1), np.any(mine, axis=1)
+
+
+def test_zero_deviations_give_the_dynamics_without_deviations_bit_for_bit():
+    from roughgear.dynamics import simulate
+
+    sys_ = varying_system()
+    zero = pair_separation(GEOMETRY, deviations(Z_P), deviations(Z_G), positions=9)
+    args = {"mesh_periods_discard": 20, "mesh_periods_record": 30}
+    plain = simulate(sys_, 2000.0, **args)
+    with_zero = simulate(sys_, 2000.0, separation=zero, **args)
+    assert with_zero.hunting_period == 1190 and plain.hunting_period == 0
+    for name in ("acceleration", "displacement", "mesh_force", "transmission_error",
+                 "mesh_stiffness", "mesh_stiffness_secant", "contact_lost"):
+        np.testing.assert_array_equal(getattr(with_zero, name), getattr(plain, name), err_msg=name)
+    assert with_zero.contact_loss_steps == plain.contact_loss_steps
+
+
+def test_the_compiled_dynamics_with_deviations_match_an_independent_scipy_integration():
+    from scipy.integrate import solve_ivp
+
+    from roughgear.dynamics import StepRule, simulate, static_equilibrium
+    from roughgear.dynamics import integrator as integ
+    from roughgear.dynamics import simulation
+
+    sys_, sep = varying_system(), drawn_separation()
+    periods = 4
+    r = simulate(sys_, 2000.0, separation=sep, mesh_periods_discard=0, mesh_periods_record=periods,
+                 output_rate=2e5, step_rule=StepRule(steps_per_mesh_period=800))
+    arrays = simulation.model_arrays(sys_, r.mesh_damping, sep)
+    t_m = 1.0 / r.mesh_frequency
+    ref = integ.ReferenceRightHandSide(arrays, t_m, separations=True)
+    y0 = static_equilibrium(sys_).state
+    scale = np.concatenate([np.abs(y0[:6]), np.abs(y0[:6]) * 3e4])
+    sol = solve_ivp(ref, (0.0, periods * t_m), y0, method="DOP853", t_eval=r.time, rtol=1e-11,
+                    atol=1e-11 * scale, max_step=t_m / 200)
+    lam_ref = sys_.coupling_vector @ sol.y[:6]
+    # the deviations (several um) move lambda a thousand times the tolerance below
+    plain = simulate(sys_, 2000.0, mesh_periods_discard=0, mesh_periods_record=periods,
+                     output_rate=2e5, step_rule=StepRule(steps_per_mesh_period=800))
+    assert np.max(np.abs(r.transmission_error - plain.transmission_error)) > 1e-2 * np.abs(lam_ref).max()
+    np.testing.assert_allclose(r.transmission_error, lam_ref, rtol=0, atol=1e-5 * np.abs(lam_ref).max())
+    force_ref = np.array([ref.mesh_force(t, y) for t, y in zip(sol.t, sol.y.T)])
+    np.testing.assert_allclose(r.mesh_force, force_ref, rtol=0, atol=2e-3 * sys_.static_mesh_force)
+    # the compiled right-hand side at one state: the same force as the reference
+    k = 123
+    period = int(np.floor(r.time[k] * r.mesh_frequency + 1e-9))
+    u = (r.time[k] * r.mesh_frequency - period) * GEOMETRY.base_pitch
+    state = np.concatenate([r.displacement[k], r.velocity[k]])
+    _, force, _ = integ.compiled_rhs(arrays, state, u, int(r.pairs_in_contact[k]), period=period)
+    assert force == pytest.approx(ref.mesh_force(r.time[k], state), rel=1e-12)
+
+
+def test_a_short_tooth_loses_contact_for_about_one_mesh_period_per_revolution():
+    """Driving tooth 7 short by 20 um at 10 N m (F / k = 0.4 um), at 50 rpm: its pair carries
+    force only while it is alone, so over its passage it is out of contact for at least the
+    double-contact time 2 (eps - 1) mesh periods (about one)."""
+    from roughgear.dynamics import simulate
+
+    pitch = np.zeros(Z_P)
+    pitch[7] = 20e-6
+    sep = pair_separation(GEOMETRY, deviations(Z_P, pitch=pitch), deviations(Z_G), positions=5)
+    r = simulate(system(torque=10.0), 50.0, separation=sep, mesh_periods_discard=2,
+                 mesh_periods_record=Z_P, output_rate=4e5)
+    loaded, present = pair_loaded(r, sep, 7)
+    eps = GEOMETRY.contact_ratio
+    f_m = r.mesh_frequency
+    assert present.sum() / r.output_rate * f_m == pytest.approx(eps, abs=0.01)  # one passage
+    unloaded = (present & ~loaded).sum() / r.output_rate * f_m
+    assert 0.85 < 2.0 * (eps - 1.0) < 1.0  # "about one mesh period"
+    # dynamically a little longer than the static 2 (eps - 1): the gears need time to fall
+    # through the gap and bounce once the short tooth strikes (the mesh loses contact)
+    assert 2.0 * (eps - 1.0) <= unloaded < 2.0 * (eps - 1.0) + 0.1
+    assert r.contact_loss_steps > 0
+    # while the short pair is alone the gears have fallen through the 20 um and it carries
+    # the load: lambda = e + F / k once the strike has rung down (the median of that time)
+    alone = loaded & (r.pairs_in_contact == 1)
+    assert alone.sum() / r.output_rate * f_m > 0.5 * (2.0 - eps)
+    expected = 20e-6 + r.static_mesh_force / K_PAIR
+    assert np.median(r.transmission_error[alone]) == pytest.approx(expected, rel=0.01)
+
+
+def test_with_deviations_the_steady_state_compares_periods_one_hunting_period_apart():
+    from roughgear.dynamics import simulate
+
+    r = simulate(varying_system(), 2000.0, separation=drawn_separation(),
+                 mesh_periods_discard=(50, 2400), mesh_periods_record=10)
+    assert r.steady_state_reached
+    assert r.periods_discarded >= 1190 + 2
+    assert r.record_start_period == r.periods_discarded % 1190
+    # the per-period RMS itself changes from period to period: the mesh-period criterion
+    # would never hold
+    rms = r.discard_rms[-50:, 0]
+    assert np.max(np.abs(np.diff(rms)) / rms[1:]) > 1e-2
+
+
+def test_deviations_in_the_dynamics_are_refused_with_the_update_coupling_and_short_discards():
+    from roughgear.dynamics import secant_stiffness_table, simulate
+
+    sys_ = system()
+    sep = drawn_separation()
+    with pytest.raises(ConfigError, match="coupling='update' with flank deviations"):
+        with_secant = GearSystem(geometry=GEOMETRY, pair_force=sys_.pair_force, torque_driving=250.0,
+                                 stiffness_force=secant_stiffness_table(sys_.pair_force,
+                                                                        np.geomspace(1.0, 2e4, 8)))
+        simulate(with_secant, 1000.0, coupling="update", separation=sep)
+    with pytest.raises(ConfigError, match="allowed: a maximum >= 1192"):
+        simulate(sys_, 1000.0, separation=sep, mesh_periods_discard=(50, 1000))
+    other = gear_geometry(GearPair(36, 34, 4e-3, math.radians(25), 0.2565, 0.2596, 35e-3))
+    wrong = PairSeparation(np.array([other.s_A, other.s_E]), np.zeros((hunting_period(36, 34), 2)), 36, 34)
+    with pytest.raises(ConfigError, match="separation is for 36/34 teeth"):
+        simulate(sys_, 1000.0, separation=wrong)

@@ -63,6 +63,8 @@ JobCompType=jobcomp/none
 MpiDefault=none
 ReturnToService=2
 MinJobAge=300
+# start a submitted batch job at once (the default waits up to 3 s to batch submissions)
+SchedulerParameters=batch_sched_delay=0
 NodeName=$host CPUs=$cpus RealMemory=20000 State=UNKNOWN
 PartitionName=debug Nodes=$host Default=YES MaxTime=INFINITE State=UP
 CONF

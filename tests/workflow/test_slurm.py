@@ -19,10 +19,11 @@ from .conftest import ROOT, snakemake
 pytestmark = pytest.mark.workflow
 
 SCRIPT = ROOT / "tests" / "slurm" / "local_slurm.sh"
-# one job of each of the first three stages, their inputs taken from the session run: three
-# independent jobs, side by side in one round of the cluster's status polling
-TARGETS = ("results/surfaces/grade5/seed0.nc", "results/asperities/grade6/seed0.nc",
-           "results/contact/grade7/seed0.nc")
+# two independent jobs of two stages, their inputs taken from the session run: as many as
+# the one-node cluster runs side by side (one CPU each), so they finish in one round of the
+# plugin's status polling (its interval grows by 10 s after every round that sees no job
+# finish: a second round of jobs costs 15-25 s of waiting)
+TARGETS = ("results/surfaces/grade5/seed0.nc", "results/contact/grade7/seed0.nc")
 
 
 def _skip_reason() -> str | None:
