@@ -10,6 +10,10 @@
 #   results/mesh/{surface}/quasi_static.nc        the tables at each operating torque (Fig. 14)
 #   results/dynamics/{surface}/seed{seed}/{operating_point}.nc   stage 5, 6-DOF dynamics (Eqs. 13-16)
 #   results/dynamics/summary.nc                   scalars and spectra of every run
+#   results/deviations/{surface}/seed{seed}.nc    ISO 1328-1 flank deviations of both gears (variants)
+#   results/variants/{variant}/...                a model variant's surfaces (two flanks), asperities,
+#                                                 contact, mesh and dynamics in the layout above
+#                                                 (config `variants`; docs/model.md "Model variants")
 #   results/maps/parts/D{dimension}/seed{seed}.nc one D of the sensitivity maps, every G
 #   results/maps/fig20.nc, fig21.nc, fig22.nc     sensitivity maps (Sec. 4), mean and spread over seeds
 #   results/validation/sensitivity.csv, recommendation.csv   computed conclusions of Sec. 4
@@ -44,6 +48,7 @@ include: "workflow/rules/contact.smk"
 include: "workflow/rules/bem.smk"
 include: "workflow/rules/mesh.smk"
 include: "workflow/rules/dynamics.smk"
+include: "workflow/rules/variants.smk"
 include: "workflow/rules/maps.smk"
 include: "workflow/rules/sensitivity.smk"
 include: "workflow/rules/database.smk"

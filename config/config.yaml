@@ -16,18 +16,43 @@ surface_defaults:
 
 # Paper Table 2: D3, G3 fitted by the authors and the measured Ra of each precision grade.
 surfaces:
+# accuracy_grade: the ISO 1328-1 flank tolerance class of the gears with that finish (the
+# variants with deviations draw their pitch and profile deviations from it, beyond the paper);
+# deviation_fraction: the share of each tolerance a typical gear uses.
   grade5:
     fractal_dimension: 2.5395
     fractal_roughness: 1.0191e-9    # m
     Ra_measured: 3.164e-7           # m (0.3164 um)
+    accuracy_grade: 5
+    deviation_fraction: 0.5
   grade6:
     fractal_dimension: 2.5068
     fractal_roughness: 8.2493e-10   # m
     Ra_measured: 4.059e-7           # m (0.4059 um)
+    accuracy_grade: 6
+    deviation_fraction: 0.5
   grade7:
     fractal_dimension: 2.4516
     fractal_roughness: 2.9945e-10   # m
     Ra_measured: 5.111e-7           # m (0.5111 um)
+    accuracy_grade: 7
+    deviation_fraction: 0.5
+
+# Model variants beside the paper's model (which is the rest of this file, unchanged): each
+# runs for every grade, seed and operating point in results/variants/<name>/ (docs/model.md,
+# "Model variants"). `complete`: both flanks rough, case-hardened flanks, the rough layer in
+# series with the bulk Hertz contact under the Hertz strip's pressure; `complete_deviations`:
+# the same contact, and the grade's ISO 1328-1 pitch and profile deviations in the dynamics.
+# Both record one hunting-tooth period (1190 mesh periods for 35/34).
+variants:
+  complete:
+    flanks: 2
+    material: case_hardened_steel   # H = 6.84 GPa (60 HRC); the paper's soft steel is gear_steel
+    contact_law: series
+    rough_pressure_area: hertz_strip
+  complete_deviations:
+    contact_of: complete             # the same surfaces, contact curves and mesh tables
+    deviations: true
 
 asperities:
   eq5_factor: 1                     # l = pi r_t / arccos(d/A) (geometric); 2 = as printed

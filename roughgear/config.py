@@ -335,6 +335,7 @@ def _check_cross_keys(config: Mapping[str, Any]) -> None:
         raise ConfigError(f"config.maps.torque = {maps['torque']!r}: the largest static mesh force must stay below "
                           f"config.mesh.max_force = {config['mesh']['max_force']!r} N")
     _check_sensitivity(config["sensitivity"], config["mesh"]["max_force"] * geometry.driving.base_radius)
+    _check_variants(config, geometry)
     _check_bem(config)
     low, high = config["specimens"]["pressure_range"]
     if not low < high:
@@ -360,6 +361,114 @@ def _check_cross_keys(config: Mapping[str, Any]) -> None:
                 f"config.{where}.cutoff_length = {params['cutoff_length']!r}: must be smaller "
                 f"than sample_length = {params['sample_length']!r} m"
             )
+
+
+# keys of a variant that choose its rough contact (not allowed beside contact_of)
+VARIANT_CONTACT_KEYS = ("flanks", "material", "contact_law", "rough_pressure_area")
+
+
+def _check_variants(config: Mapping[str, Any], geometry: Any) -> None:
+    """Cross-checks of ``config.variants`` (names, contact trees, surfaces, seeds, grades)."""
+    from roughgear.gear.geometry import hunting_period
+
+    variants = config["variants"]
+    for name, variant in variants.items():
+        where = f"config.variants.{name}"
+        base = variant["contact_of"]
+        if base is not None:
+            if base not in variants or variants[base]["contact_of"] is not None:
+                own = [v for v in variants if variants[v]["contact_of"] is None and v != name]
+                raise ConfigError(
+                    f"{where}.contact_of = {base!r}: allowed: a variant with a contact of its own "
+                    f"({', '.join(own) or 'none configured'})")
+            given = [key for key in VARIANT_CONTACT_KEYS if key in variant]
+            if given:
+                raise ConfigError(
+                    f"{where}.{given[0]} = {variant[given[0]]!r}: not allowed beside contact_of "
+                    f"(the contact is that of variant {base!r})")
+        if variant.get("material") is not None and variant["material"] not in config["materials"]:
+            raise ConfigError(f"{where}.material = {variant['material']!r}: no such material; known: "
+                              f"{', '.join(config['materials'])}")
+        for surface in variant["surfaces"] or ():
+            if surface not in config["surfaces"]:
+                raise ConfigError(f"{where}.surfaces: {surface!r} is not a surface; known: "
+                                  f"{', '.join(config['surfaces'])}")
+        for surface in variant_surfaces(config, name):
+            realisations = surface_seeds(config, surface)
+            for seed in variant["seeds"] or ():
+                if seed not in realisations:
+                    raise ConfigError(
+                        f"{where}.seeds: {seed} is not a realisation of surface {surface!r}; allowed: "
+                        f"0 to {len(realisations) - 1}")
+        if base is not None:
+            for surface in variant_surfaces(config, name):
+                missing = sorted(set(variant_seeds(config, name, surface))
+                                 - set(variant_seeds(config, base, surface)))
+                if surface not in variant_surfaces(config, base) or missing:
+                    raise ConfigError(
+                        f"{where}: surface {surface!r} seed {missing[0] if missing else 0} has no contact "
+                        f"in variant {base!r}; allowed: the surfaces and seeds of {base!r}")
+        if variant["deviations"]:
+            for surface in variant_surfaces(config, name):
+                if config["surfaces"][surface].get("accuracy_grade") is None:
+                    raise ConfigError(
+                        f"{where}.deviations = true: config.surfaces.{surface}.accuracy_grade is not "
+                        "set; allowed: an ISO 1328-1 class 1 to 11 for every surface of the variant "
+                        "(or list the graded ones in variants.{name}.surfaces)".replace("{name}", name))
+    if variants:
+        dynamics = config["dynamics"]
+        hunting = hunting_period(geometry.driving.teeth, geometry.driven.teeth)
+        if any(v["deviations"] for v in variants.values()) and dynamics["max_discard_periods"] < hunting + 2:
+            raise ConfigError(
+                f"config.dynamics.max_discard_periods = {dynamics['max_discard_periods']!r}: the variants "
+                f"with deviations compare periods one hunting period ({hunting} mesh periods) apart; "
+                f"allowed: at least {hunting + 2}")
+
+
+def variant_names(config: Mapping[str, Any]) -> list[str]:
+    """Names of the configured model variants (beside the paper's model), in config order."""
+    return list(config["variants"])
+
+
+def variant_contact(config: Mapping[str, Any], name: str) -> str:
+    """The variant whose contact stages (surfaces to mesh tables) variant ``name`` uses."""
+    return config["variants"][name]["contact_of"] or name
+
+
+def variant_surfaces(config: Mapping[str, Any], name: str) -> list[str]:
+    """The surfaces variant ``name`` runs for (config order)."""
+    chosen = config["variants"][name]["surfaces"]
+    return [surface for surface in config["surfaces"] if chosen is None or surface in chosen]
+
+
+def variant_seeds(config: Mapping[str, Any], name: str, surface: str) -> list[int]:
+    """The realisations of ``surface`` variant ``name`` runs for."""
+    chosen = config["variants"][name]["seeds"]
+    return [seed for seed in surface_seeds(config, surface) if chosen is None or seed in chosen]
+
+
+def variant_settings(config: Mapping[str, Any], name: str) -> dict[str, Any]:
+    """The resolved contact choices of variant ``name`` (of its contact tree), and its deviations.
+
+    Returns ``flanks``, ``material`` (name), ``contact_law``, ``rough_pressure_area`` (the
+    base config's where the variant leaves a key out) and ``deviations``.
+    """
+    own = config["variants"][variant_contact(config, name)]
+    return {
+        "flanks": int(own.get("flanks", 1)),
+        "material": own.get("material") or config["contact"]["material"],
+        "contact_law": own.get("contact_law", config["mesh"]["contact_law"]),
+        "rough_pressure_area": own.get("rough_pressure_area", config["mesh"]["rough_pressure_area"]),
+        "deviations": bool(config["variants"][name]["deviations"]),
+    }
+
+
+def surface_accuracy(config: Mapping[str, Any], surface: str) -> tuple[int, float]:
+    """ISO 1328-1 flank tolerance class of ``surface`` and the share of each tolerance used."""
+    own = config["surfaces"][surface]
+    if own.get("accuracy_grade") is None:
+        raise ConfigError(f"config.surfaces.{surface}.accuracy_grade is not set; allowed: a class 1 to 11")
+    return int(own["accuracy_grade"]), float(own.get("deviation_fraction", 0.5))
 
 
 def _check_sensitivity(settings: Mapping[str, Any], max_torque: float) -> None:

@@ -10,9 +10,14 @@ time series) are read.
 Tables and their key columns (see ``docs/results.md`` for the units of every column):
 
 - ``surfaces`` (surface, seed): roughness parameters and statistics of each realisation;
-- ``contact`` (surface, seed, model, level): the contact curves in long format;
-- ``mesh`` (surface, seed, contact_model, torque_Nm): quasi-static mesh stiffness over a cycle;
-- ``dynamics`` (surface, seed, operating_point): the scalar results of every dynamics run;
+- ``contact`` (variant, surface, seed, model, level): the contact curves in long format;
+- ``mesh`` (variant, surface, seed, contact_model, torque_Nm): quasi-static mesh stiffness over a cycle;
+- ``dynamics`` (variant, surface, seed, operating_point): the scalar results of every dynamics run;
+- ``sidebands`` (variant, surface, seed, operating_point, mesh_harmonic, shaft_order): the
+  shaft-order lines h f_m + k f_shaft of the model variants' runs;
+
+``variant`` is ``paper`` for the paper's model (``results/``) and a model variant's name for
+the files of ``results/variants/{variant}/``.
 - ``maps`` (map, variable): any gathered parameter maps in a generic long format;
 - ``validation`` (check, surface): Table 2 and the specimen check, in long format;
 - ``sensitivity_indices`` (method, output, parameter, index): Sobol and Morris indices.
@@ -63,21 +68,28 @@ TABLE_COLUMNS: dict[str, dict[str, str]] = {
         "Sq_m": "float64", "n_asperities": "Int64",
     },
     "contact": {
-        "surface": "object", "seed": "int64", "model": "object", "load_N": "float64",
+        "variant": "object", "surface": "object", "seed": "int64", "model": "object", "load_N": "float64",
         "stiffness_N_per_m": "float64", "real_area_m2": "float64", "n_contacts": "Int64",
     },
     "mesh": {
-        "surface": "object", "seed": "int64", "contact_model": "object", "torque_Nm": "float64",
+        "variant": "object", "surface": "object", "seed": "int64", "contact_model": "object",
+        "torque_Nm": "float64",
         "max_mesh_stiffness_N_per_m": "float64", "mean_mesh_stiffness_N_per_m": "float64",
         "iso_ratio": "float64",
     },
     "dynamics": {
-        "surface": "object", "seed": "int64", "operating_point": "object", "torque_Nm": "float64",
+        "variant": "object", "surface": "object", "seed": "int64", "operating_point": "object",
+        "torque_Nm": "float64",
         "speed_rpm": "float64", "mesh_frequency_Hz": "float64",
         "rms_acceleration_m_s2": "float64", "peak_to_peak_acceleration_m_s2": "float64",
         "max_mesh_stiffness_N_per_m": "float64", "mean_mesh_stiffness_N_per_m": "float64",
         "min_mesh_stiffness_N_per_m": "float64", "steady_state_reached": "int64",
         "fraction_beyond_contact_curve": "float64",
+    },
+    "sidebands": {
+        "variant": "object", "surface": "object", "seed": "int64", "operating_point": "object",
+        "mesh_harmonic": "int64", "shaft_order": "int64", "frequency_Hz": "float64",
+        "amplitude_m_s2": "float64",
     },
     "maps": {"map": "object", "variable": "object", "units": "object", "value": "float64"},
     "validation": {
@@ -93,9 +105,10 @@ TABLE_COLUMNS: dict[str, dict[str, str]] = {
 #: Columns indexed in each table (the ones queries filter on).
 KEY_COLUMNS: dict[str, tuple[str, ...]] = {
     "surfaces": ("surface", "seed"),
-    "contact": ("surface", "seed", "model"),
-    "mesh": ("surface", "seed", "contact_model", "torque_Nm"),
-    "dynamics": ("surface", "seed", "operating_point"),
+    "contact": ("variant", "surface", "seed", "model"),
+    "mesh": ("variant", "surface", "seed", "contact_model", "torque_Nm"),
+    "dynamics": ("variant", "surface", "seed", "operating_point"),
+    "sidebands": ("variant", "surface", "seed", "operating_point", "mesh_harmonic", "shaft_order"),
     "maps": ("map", "variable"),
     "validation": ("check", "surface"),
     "sensitivity_indices": ("method", "output", "parameter", "index"),
@@ -281,8 +294,8 @@ _CONTACT_VARIABLES = {
 _CONTACT_COUNTS = ("n_contacts", "n_elastic", "n_elastoplastic_1", "n_elastoplastic_2", "n_plastic")
 
 
-def contact_table(contact: Iterable[xr.Dataset]) -> pd.DataFrame:
-    """The contact curves in long format: one row per (surface, seed, model, level).
+def contact_table(contact: Iterable[xr.Dataset], variant: str = "paper") -> pd.DataFrame:
+    """The contact curves in long format: one row per (variant, surface, seed, model, level).
 
     Parameters
     ----------
@@ -293,7 +306,8 @@ def contact_table(contact: Iterable[xr.Dataset]) -> pd.DataFrame:
     Returns
     -------
     pandas.DataFrame
-        Columns surface, seed, model, load_N, stiffness_N_per_m, real_area_m2, n_contacts
+        Columns variant (``variant``: ``paper`` or a model variant's name), surface, seed,
+        model, load_N, stiffness_N_per_m, real_area_m2, n_contacts
         (NULL for the traditional model), then level, approach_m, flat_height_m,
         stiffness_numeric_N_per_m and the per-regime counts where the file has them.
 
@@ -317,14 +331,15 @@ def contact_table(contact: Iterable[xr.Dataset]) -> pd.DataFrame:
         for column in _CONTACT_COUNTS:
             if column in frame:
                 frame[column] = _nullable_int(frame[column])
-        frame.insert(0, "surface", str(_attr(ds, "surface")))
-        frame.insert(1, "seed", int(_attr(ds, "seed")))
+        frame.insert(0, "variant", variant)
+        frame.insert(1, "surface", str(_attr(ds, "surface")))
+        frame.insert(2, "seed", int(_attr(ds, "seed")))
         frames.append(frame)
-    return _finish("contact", frames, ("surface", "seed", "model", "level"))
+    return _finish("contact", frames, ("variant", "surface", "seed", "model", "level"))
 
 
-def mesh_table(quasi_static: Iterable[xr.Dataset]) -> pd.DataFrame:
-    """Quasi-static mesh stiffness over one mesh cycle: one row per (surface, seed, model, torque).
+def mesh_table(quasi_static: Iterable[xr.Dataset], variant: str = "paper") -> pd.DataFrame:
+    """Quasi-static mesh stiffness over one mesh cycle: one row per (variant, surface, seed, model, torque).
 
     Parameters
     ----------
@@ -336,7 +351,7 @@ def mesh_table(quasi_static: Iterable[xr.Dataset]) -> pd.DataFrame:
     Returns
     -------
     pandas.DataFrame
-        Columns surface, seed, contact_model, torque_Nm, max_mesh_stiffness_N_per_m,
+        Columns variant (``variant``), surface, seed, contact_model, torque_Nm, max_mesh_stiffness_N_per_m,
         mean_mesh_stiffness_N_per_m, iso_ratio, then min_mesh_stiffness_N_per_m,
         static_force_N (where the file has it), mean_mesh_contact_stiffness_N_per_m and
         mean_mesh_deflection_m, peak_to_peak_mesh_deflection_m (static transmission error).
@@ -378,7 +393,8 @@ def mesh_table(quasi_static: Iterable[xr.Dataset]) -> pd.DataFrame:
         reduced = reduced.drop_vars([c for c in reduced.coords if c not in (*dims, *keep)])
         frame = reduced.to_dataframe().reset_index()
         frame = frame.rename(columns={"torque": "torque_Nm", "static_force": "static_force_N"})
-        frame.insert(0, "surface", str(_attr(ds, "surface")))
+        frame.insert(0, "variant", variant)
+        frame.insert(1, "surface", str(_attr(ds, "surface")))
         frames.append(frame)
     return _finish("mesh", frames, KEY_COLUMNS["mesh"])
 
@@ -404,8 +420,8 @@ _DYNAMICS_OPTIONAL_ATTRIBUTES = {
 }
 
 
-def dynamics_table(dynamics: Iterable[xr.Dataset]) -> pd.DataFrame:
-    """The scalar results of every dynamics run: one row per (surface, seed, operating point).
+def dynamics_table(dynamics: Iterable[xr.Dataset], variant: str = "paper") -> pd.DataFrame:
+    """The scalar results of every dynamics run: one row per (variant, surface, seed, operating point).
 
     Parameters
     ----------
@@ -416,12 +432,13 @@ def dynamics_table(dynamics: Iterable[xr.Dataset]) -> pd.DataFrame:
     Returns
     -------
     pandas.DataFrame
-        Columns surface, seed, operating_point, torque_Nm, speed_rpm, mesh_frequency_Hz,
+        Columns variant (``variant``), surface, seed, operating_point, torque_Nm, speed_rpm, mesh_frequency_Hz,
         rms_acceleration_m_s2, peak_to_peak_acceleration_m_s2, harmonic_{k}_m_s2 for every
         harmonic order k in the files (NULL where a file has fewer),
         max/mean/min_mesh_stiffness_N_per_m, steady_state_reached (0 or 1),
         fraction_beyond_contact_curve, then contact_model, coupling, static_mesh_force_N,
-        mesh_damping_N_s_per_m, time_step_s and the step counters where present.
+        mesh_damping_N_s_per_m, time_step_s and the step counters where present, and for a
+        variant's run over hunting periods static_transmission_error_p2p_m.
 
     Raises
     ------
@@ -432,6 +449,7 @@ def dynamics_table(dynamics: Iterable[xr.Dataset]) -> pd.DataFrame:
     orders: set[int] = set()
     for ds in dynamics:
         row: dict[str, Any] = {
+            "variant": variant,
             "surface": str(_attr(ds, "surface")),
             "seed": int(_attr(ds, "seed")),
             "operating_point": str(_attr(ds, "operating_point")),
@@ -452,6 +470,8 @@ def dynamics_table(dynamics: Iterable[xr.Dataset]) -> pd.DataFrame:
         for name, column in _DYNAMICS_OPTIONAL_ATTRIBUTES.items():
             if name in ds.attrs:
                 row[column] = _attr(ds, name)
+        if "static_transmission_error_p2p" in ds.data_vars:
+            row["static_transmission_error_p2p_m"] = _scalar(ds, "static_transmission_error_p2p")
         rows.append(row)
     if not rows:
         return empty_table("dynamics")
@@ -463,6 +483,40 @@ def dynamics_table(dynamics: Iterable[xr.Dataset]) -> pd.DataFrame:
     frame = frame[ordered + [c for c in frame.columns if c not in ordered]]
     frame = _finish("dynamics", [frame], KEY_COLUMNS["dynamics"])
     return frame[ordered + [c for c in frame.columns if c not in ordered]]
+
+
+def sidebands_table(dynamics: Iterable[xr.Dataset], variant: str) -> pd.DataFrame:
+    """The shaft-order sidebands of a variant's runs: one row per (run, h, k).
+
+    Parameters
+    ----------
+    dynamics : iterable of xarray.Dataset
+        Files ``results/variants/{variant}/dynamics/{surface}/seed{seed}/{operating_point}.nc``
+        with ``sideband_amplitude`` over (mesh_harmonic, shaft_order).
+    variant : str
+        The variant's name.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns variant, surface, seed, operating_point, mesh_harmonic (h), shaft_order (k),
+        frequency_Hz (h f_m + k f_m / z_p) and amplitude_m_s2.
+    """
+    frames = []
+    for ds in dynamics:
+        _require(ds, ("sideband_amplitude", "mesh_frequency"))
+        amplitude = ds["sideband_amplitude"]
+        h, k = np.meshgrid(amplitude["mesh_harmonic"].values, amplitude["shaft_order"].values,
+                           indexing="ij")
+        f_m = _scalar(ds, "mesh_frequency")
+        frames.append(pd.DataFrame({
+            "variant": variant, "surface": str(_attr(ds, "surface")), "seed": int(_attr(ds, "seed")),
+            "operating_point": str(_attr(ds, "operating_point")),
+            "mesh_harmonic": h.ravel().astype(np.int64), "shaft_order": k.ravel().astype(np.int64),
+            "frequency_Hz": h.ravel() * f_m + k.ravel() * f_m / int(_attr(ds, "teeth_driving")),
+            "amplitude_m_s2": amplitude.values.ravel().astype(np.float64),
+        }))
+    return _finish("sidebands", frames, KEY_COLUMNS["sidebands"])
 
 
 def maps_table(maps: Mapping[str, xr.Dataset]) -> pd.DataFrame:
@@ -676,7 +730,9 @@ def build_tables(*, surfaces: Sequence[PathType] = (), asperities: Sequence[Path
                  dynamics: Sequence[PathType] = (), maps: Mapping[str, PathType] | None = None,
                  table2: PathType | None = None,
                  specimens: PathType | None = None,
-                 sensitivity: PathType | None = None) -> dict[str, pd.DataFrame]:
+                 sensitivity: PathType | None = None,
+                 variants: Mapping[str, Mapping[str, Sequence[PathType]]] | None = None,
+                 ) -> dict[str, pd.DataFrame]:
     """Read the per-job output files and return every database table.
 
     Parameters
@@ -689,6 +745,11 @@ def build_tables(*, surfaces: Sequence[PathType] = (), asperities: Sequence[Path
         The validation CSVs, stacked by :func:`validation_table`.
     sensitivity : path-like, optional
         ``results/maps/sobol.nc``, flattened by :func:`sensitivity_indices_table`.
+    variants : mapping, optional
+        Model variant name -> {"contact": ..., "quasi_static": ..., "dynamics": ...} files
+        of its tree (``results/variants/{variant}/``); their rows join the paper's
+        (variant ``paper``) in the contact, mesh and dynamics tables, and their runs'
+        shaft-order lines make the sidebands table.
 
     Returns
     -------
@@ -702,11 +763,22 @@ def build_tables(*, surfaces: Sequence[PathType] = (), asperities: Sequence[Path
     DataError
         If a file is missing or unreadable or lacks a variable, attribute or column.
     """
+    variants = dict(variants or {})
+
+    def with_variants(name: str, build: Any, paper: Sequence[PathType], key: str) -> pd.DataFrame:
+        frames = [build(_datasets(paper), "paper")]
+        frames += [build(_datasets(files.get(key, ())), variant) for variant, files in variants.items()]
+        return _finish(name, [frame for frame in frames if len(frame)], KEY_COLUMNS[name]
+                       if name != "contact" else ("variant", "surface", "seed", "model", "level"))
+
     tables = {
         "surfaces": surfaces_table(_datasets(surfaces), _datasets(asperities)),
-        "contact": contact_table(_datasets(contact)),
-        "mesh": mesh_table(_datasets(quasi_static)),
-        "dynamics": dynamics_table(_datasets(dynamics)),
+        "contact": with_variants("contact", contact_table, contact, "contact"),
+        "mesh": with_variants("mesh", mesh_table, quasi_static, "quasi_static"),
+        "dynamics": with_variants("dynamics", dynamics_table, dynamics, "dynamics"),
+        "sidebands": _finish("sidebands", [sidebands_table(_datasets(files.get("dynamics", ())), variant)
+                                           for variant, files in variants.items()],
+                             KEY_COLUMNS["sidebands"]),
     }
     map_datasets = {}
     for name, path in (maps or {}).items():
@@ -725,6 +797,30 @@ def build_tables(*, surfaces: Sequence[PathType] = (), asperities: Sequence[Path
     for name, frame in tables.items():
         logger.info("table %s: %d rows, %d columns", name, len(frame), frame.shape[1])
     return tables
+
+
+def variant_files(paths: Iterable[PathType]) -> dict[str, dict[str, list[str]]]:
+    """Sort files of ``results/variants/{variant}/`` by variant and stage for :func:`build_tables`.
+
+    Contact curves (``contact/{surface}/seed{seed}.nc``), quasi-static tables
+    (``mesh/{surface}/quasi_static.nc``) and dynamics runs (``dynamics/{surface}/seed{seed}/
+    {operating_point}.nc``); anything else is refused.
+    """
+    found: dict[str, dict[str, list[str]]] = {}
+    for path in map(str, paths):
+        match = re.search(r"variants/([^/]+)/(contact|mesh|dynamics)/[^/]+/([^/]+)(/[^/]+)?\.nc$", path)
+        if match is None:
+            raise DataError(f"{path}: not a file of a model variant's contact curves, quasi-static "
+                            "tables or dynamics runs")
+        variant, stage, name, run = match.groups()
+        key = ("dynamics" if stage == "dynamics" and run
+               else "quasi_static" if stage == "mesh" and name == "quasi_static"
+               else "contact" if stage == "contact" and name.startswith("seed") else None)
+        if key is None:
+            raise DataError(f"{path}: not a file of a model variant's contact curves, quasi-static "
+                            "tables or dynamics runs")
+        found.setdefault(variant, {}).setdefault(key, []).append(path)
+    return found
 
 
 def _quote(identifier: str) -> str:

@@ -23,8 +23,10 @@ from roughgear.config import (
     material_parameters,
     operating_torques,
     specimen_names,
+    surface_accuracy,
     surface_material,
     surface_parameters,
+    variant_settings,
 )
 
 __all__ = [
@@ -117,13 +119,16 @@ def surface_shape(config: Config, surface: str) -> dict[str, Any]:
     return canonical({key: params[key] for key in keys})
 
 
-def contact_parameters(config: Config, surface: str) -> dict[str, Any]:
-    """Config slice of the contact stage for ``surface`` (material by surface kind)."""
+def contact_parameters(config: Config, surface: str, variant: str | None = None) -> dict[str, Any]:
+    """Config slice of the contact stage for ``surface`` (material by surface kind), in the
+    paper's model or in model variant ``variant`` (its material)."""
     contact = config["contact"]
     shape = surface_parameters(config, surface)
     specimen = surface in specimen_names(config)
+    material = (surface_material(config, surface) if variant is None
+                else material_parameters(config, variant_settings(config, variant)["material"]))
     return canonical({
-        "material": surface_material(config, surface),
+        "material": material,
         "levels": contact["levels"],
         "first_approach_fraction": contact["first_approach_fraction"],
         "plastic_stiffness": contact["plastic_stiffness"],
@@ -135,13 +140,21 @@ def contact_parameters(config: Config, surface: str) -> dict[str, Any]:
     })
 
 
-def mesh_parameters(config: Config, surface: str) -> dict[str, Any]:
-    """Config slice of the mesh stage for ``surface`` (tooth shape, E and nu, mesh options)."""
-    material = material_parameters(config, config["gear"]["material"])
+def mesh_parameters(config: Config, surface: str, variant: str | None = None) -> dict[str, Any]:
+    """Config slice of the mesh stage for ``surface`` (tooth shape, E and nu, mesh options),
+    in the paper's model or in model variant ``variant`` (its material and contact law)."""
+    mesh = dict(config["mesh"])
+    name = config["gear"]["material"]
+    if variant is not None:
+        settings = variant_settings(config, variant)
+        name = settings["material"]
+        mesh.update(contact_law=settings["contact_law"],
+                    rough_pressure_area=settings["rough_pressure_area"])
+    material = material_parameters(config, name)
     return canonical({
         "gear": {key: config["gear"][key] for key in GEAR_SHAPE_KEYS},
         "material": {key: material[key] for key in ("youngs_modulus", "poisson_ratio")},
-        "mesh_params": config["mesh"],
+        "mesh_params": mesh,
         "sample_length": surface_parameters(config, surface)["sample_length"],
     })
 
@@ -196,6 +209,30 @@ def _measured_vibration(config: Config) -> dict[str, Any]:
     return {"measured": canonical(measured_vibration_files(config))}
 
 
+def deviation_parameters(config: Config, surface: str) -> dict[str, Any]:
+    """Config slice of the deviations job of ``surface``: the teeth, the grade, the draw."""
+    grade, fraction = surface_accuracy(config, surface)
+    settings = config["deviations"]
+    return canonical({
+        "gear": {key: config["gear"][key] for key in GEAR_SHAPE_KEYS},
+        "grade": grade, "fraction": fraction, "base_seed": config["base_seed"],
+        "settings": {key: settings[key] for key in ("edition", "eccentricity_share", "form_waves",
+                                                    "positions")},
+    })
+
+
+def variant_dynamics_parameters(config: Config, variant: str) -> dict[str, Any]:
+    """Config slice of a variant's dynamics jobs (its mesh tables and deviations are inputs)."""
+    settings = config["deviations"]
+    return canonical({
+        "gear": config["gear"], "dynamics": dynamics_options(config),
+        "operating_points": config["operating_points"],
+        "deviations": {key: settings[key] for key in ("hunting_periods", "sideband_orders",
+                                                      "static_samples_per_period")},
+        "with_deviations": variant_settings(config, variant)["deviations"],
+    })
+
+
 def _bem_labels(config: Config) -> dict[str, Any]:
     from roughgear.config import bem_surfaces
 
@@ -243,6 +280,13 @@ RULE_SLICES: dict[str, Callable[..., dict[str, Any]]] = {
     "dynamics_figures": lambda c: {"grades": grades(c), "harmonics": c["dynamics"]["harmonics"],
                                    "mesh_periods": c["dynamics"]["figure_mesh_periods"]},
     "vibration_comparison": _measured_vibration,
+    "surface_variant": lambda c, variant, surface: {"surface": surface_shape(c, surface),
+                                                    "base_seed": c["base_seed"]},
+    "contact_variant": lambda c, variant, surface: {
+        "contact": contact_parameters(c, surface, variant)},
+    "mesh_variant": lambda c, variant, surface: {"mesh": mesh_parameters(c, surface, variant)},
+    "deviations": lambda c, surface: {"deviations": deviation_parameters(c, surface)},
+    "dynamics_variant": lambda c, variant: {"dynamics": variant_dynamics_parameters(c, variant)},
 }
 
 #: Rules whose slice depends on wildcards, and which.
@@ -250,6 +294,11 @@ WILDCARD_RULES: dict[str, tuple[str, ...]] = {
     "surface": ("surface",),
     "contact": ("surface",),
     "mesh": ("surface",),
+    "surface_variant": ("variant", "surface"),
+    "contact_variant": ("variant", "surface"),
+    "mesh_variant": ("variant", "surface"),
+    "deviations": ("surface",),
+    "dynamics_variant": ("variant",),
 }
 
 

@@ -39,6 +39,9 @@ __all__ = [
     "SurfaceSpec",
     "surface_rng",
     "surface_height",
+    "mate_rng",
+    "mating_flank_height",
+    "equivalent_fractal_roughness",
     "realisation_ra",
     "frequency_index_max",
     "grid",
@@ -201,6 +204,37 @@ def surface_height(spec: SurfaceSpec, base_seed: int, seed: int) -> NDArray[np.f
     phases = draw_phases(surface_rng(base_seed, seed), spec.ridges, spec.n_max)
     z = weierstrass_mandelbrot(spec, phases)
     return z - z.mean()
+
+
+def mate_rng(base_seed: int, seed: int) -> np.random.Generator:
+    """Generator of the mating flank of realisation ``seed``: ``SeedSequence(base_seed, spawn_key=(seed, 1))``.
+
+    Independent of every :func:`surface_rng` stream (another spawn key), so the two flanks
+    of a pair are independent realisations of the same finish.
+    """
+    return np.random.default_rng(np.random.SeedSequence(base_seed, spawn_key=(seed, 1)))
+
+
+def mating_flank_height(spec: SurfaceSpec, base_seed: int, seed: int) -> NDArray[np.float64]:
+    """Heights (m) of the mating flank of realisation ``seed``: Eq. 1 with :func:`mate_rng`'s phases.
+
+    The flank of the other gear in the two-flank contact (reference sheet "grade deviations
+    and rough mesh", Section 4): the same (D3, G3) and series, independent phases, less the
+    mean.
+    """
+    phases = draw_phases(mate_rng(base_seed, seed), spec.ridges, spec.n_max)
+    z = weierstrass_mandelbrot(spec, phases)
+    return z - z.mean()
+
+
+def equivalent_fractal_roughness(fractal_dimension: float, fractal_roughness: float) -> float:
+    """G3 of the sum of two independent W-M flanks of the same (D3, G3): G 2^(1 / (2 (D - 2))).
+
+    Heights of Eq. 1 scale as G^(D - 2); two independent flanks add their variances, so the
+    sum has sqrt(2) times the amplitude of one: G_eq^(D - 2) = sqrt(2) G^(D - 2) (reference
+    sheet "grade deviations and rough mesh", Section 4).
+    """
+    return float(fractal_roughness) * 2.0 ** (1.0 / (2.0 * (float(fractal_dimension) - 2.0)))
 
 
 def realisation_ra(spec: SurfaceSpec, base_seed: int, seeds: Iterable[int]) -> NDArray[np.float64]:

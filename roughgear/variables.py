@@ -528,6 +528,81 @@ _SOBOL = OutputFile(
     },
 )
 
+# --- model variants (results/variants/{variant}/...) and flank deviations --------------------
+
+_VARIANT = "results/variants/{variant}/"
+
+
+def _in_variant(entry: OutputFile) -> OutputFile:
+    """The same file in a model variant's tree: results/X -> results/variants/{variant}/X."""
+    return replace(entry, path=_VARIANT + entry.path.removeprefix("results/"))
+
+
+_EQUIVALENT_HEIGHT = Variable(
+    "m", "equivalent height of both flanks above the mean plane",
+    "height of the equivalent surface of the two flanks in contact (flank + mating flank)")
+_VARIANT_SURFACE = replace(_in_variant(_SURFACE), data_vars={"height": _EQUIVALENT_HEIGHT})
+_VARIANT_MEASURED_SURFACE = replace(_in_variant(_MEASURED_SURFACE),
+                                    data_vars={"height": _EQUIVALENT_HEIGHT})
+
+_SHAFT_LINES = {
+    "sideband_amplitude": Variable(
+        "m s-2", "spectrum amplitude at h f_m + k f_shaft",
+        "amplitude of the driving gear's vertical acceleration at the shaft-order sidebands "
+        "h f_m + k f_shaft of the driving shaft (h = 1, 2; k = +-1 .. +-deviations.sideband_orders)"),
+    "static_transmission_error_p2p": Variable(
+        "m", "peak-to-peak of the loaded static transmission error over a hunting period",
+        "peak-to-peak over a hunting period of the loaded static transmission error at the run's "
+        "torque, with the pairs' no-load separations (none without deviations)"),
+}
+_SHAFT_COORDS = {
+    "mesh_harmonic": Variable("1", "mesh harmonic h of the sidebands", "h of h f_m + k f_shaft"),
+    "shaft_order": Variable("1", "shaft order k of the sidebands", "k of h f_m + k f_shaft"),
+}
+_VARIANT_DYNAMICS = OutputFile(
+    _VARIANT + "dynamics/{surface}/seed{seed}/{operating_point}.nc",
+    data_vars={**_DYNAMICS_DATA, **_SHAFT_LINES}, coords={**_DYNAMICS_COORDS, **_SHAFT_COORDS})
+_VARIANT_DYNAMICS_SUMMARY = OutputFile(
+    _VARIANT + "dynamics/summary.nc",
+    data_vars={**_DYNAMICS_SUMMARY.data_vars,
+               **{name: _nan_allowed(v, v.description + " of every run (NaN for a run that is not in "
+                                        "the study)") for name, v in _SHAFT_LINES.items()}},
+    coords={**_DYNAMICS_SUMMARY.coords, **_SHAFT_COORDS})
+
+_PER_TOOTH = {
+    "single_pitch": ("m", "single pitch deviation f_p", "pitch deviation of the tooth against the one before"),
+    "cumulative_pitch": ("m", "cumulative pitch deviation F_p",
+                         "position error of the tooth's flank along the base circle (0 at the last tooth)"),
+    "profile_slope": ("m", "profile slope deviation f_Halpha", "linear part of the profile deviation"),
+    "profile_form": ("m", "profile form deviation f_falpha", "peak-to-valley of the profile waviness"),
+    "form_phase": ("rad", "phase of the profile waviness", "phase of the profile waviness"),
+}
+_DEVIATIONS = OutputFile(
+    "results/deviations/{surface}/seed{seed}.nc",
+    data_vars={
+        **{f"{quantity}_{side}": Variable(units, f"{long} of the {side} gear's teeth",
+                                          f"{text}, per tooth of the {side} gear (material missing > 0)")
+           for quantity, (units, long, text) in _PER_TOOTH.items() for side in ("driving", "driven")},
+        **{f"{quantity}_tolerance": Variable("m", f"ISO 1328-1 {quantity.replace('_', ' ')} tolerance",
+                                             f"ISO 1328-1 {quantity.replace('_', ' ')} tolerance of each gear")
+           for quantity in ("single_pitch", "total_cumulative_pitch", "total_profile", "profile_form",
+                            "profile_slope")},
+        "separation": Variable(
+            "m", "no-load separation of the pair along the path of contact",
+            "no-load separation e of the pair entering at A in each mesh period of a hunting "
+            "period (positive: it touches later than a perfect pair)"),
+    },
+    coords={
+        "gear": Variable("1", "gear", "driving, driven"),
+        "tooth_driving": Variable("1", "tooth of the driving gear", "tooth index of the driving gear"),
+        "tooth_driven": Variable("1", "tooth of the driven gear", "tooth index of the driven gear"),
+        "mesh_period": Variable("1", "mesh period of the hunting period",
+                                "mesh period c = 0 .. H - 1 in which the pair enters at A"),
+        "position": Variable("m", "position along the line of action",
+                             "position s along the line of action, s_A .. s_E"),
+    },
+)
+
 #: Every kind of netCDF output file: kind name -> its path, data variables and coordinates.
 OUTPUT_FILES: Mapping[str, OutputFile] = MappingProxyType({
     "surface": _SURFACE,
@@ -547,6 +622,16 @@ OUTPUT_FILES: Mapping[str, OutputFile] = MappingProxyType({
     "sensitivity_samples": _SENSITIVITY_SAMPLES,
     "sensitivity_batch": _SENSITIVITY_BATCH,
     "sobol": _SOBOL,
+    "deviations": _DEVIATIONS,
+    "variant_surface": _VARIANT_SURFACE,
+    "variant_measured_surface": _VARIANT_MEASURED_SURFACE,
+    "variant_asperities": _in_variant(_ASPERITIES),
+    "variant_contact": _in_variant(_CONTACT),
+    "variant_contact_summary": _in_variant(_CONTACT_SUMMARY),
+    "variant_mesh": _in_variant(_MESH),
+    "variant_quasi_static": _in_variant(_QUASI_STATIC),
+    "variant_dynamics": _VARIANT_DYNAMICS,
+    "variant_dynamics_summary": _VARIANT_DYNAMICS_SUMMARY,
 })
 
 

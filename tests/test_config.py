@@ -147,7 +147,8 @@ def test_unknown_key_beside_valid_ones_is_named_and_the_allowed_keys_listed():
     measured = copy.deepcopy(GOOD)
     measured["surfaces"]["m"] = {"topography": {"file": "x.x3p"}, "fractal_dimension": 2.5}
     with pytest.raises(ConfigError, match=r"^config\.surfaces\.m\.fractal_dimension: unknown key 'fractal_dimension'; "
-                                          r"allowed keys here: Ra_measured, gamma, grid_points, topography$"):
+                                          r"allowed keys here: Ra_measured, accuracy_grade, deviation_fraction, gamma, grid_points, "
+                                          r"topography$"):
         validate_config(measured)
 
 

@@ -205,8 +205,8 @@ def built(inputs, tmp_path_factory):
 def test_every_table_and_required_column_is_in_the_file(built):
     _, path = built
     assert results.tables(path) == sorted(database.TABLE_COLUMNS)
-    assert set(results.tables(path)) == {"surfaces", "contact", "mesh", "dynamics", "maps", "validation",
-                                         "sensitivity_indices"}
+    assert set(results.tables(path)) == {"surfaces", "contact", "mesh", "dynamics", "sidebands", "maps",
+                                         "validation", "sensitivity_indices"}
     for table, required in database.TABLE_COLUMNS.items():
         missing = set(required) - set(results.columns(table, path))
         assert not missing, (table, missing)
@@ -431,3 +431,49 @@ def test_missing_input_file_or_attribute_is_a_data_error(inputs, tmp_path):
         database.build_tables(dynamics=[path])
     with pytest.raises(DataError, match="duplicate"):
         database.build_tables(dynamics=[inputs["dynamics"][0]] * 2)
+
+
+def test_a_variant_s_runs_join_the_paper_s_rows_and_give_the_sidebands(inputs, tmp_path):
+    """Files under results/variants/{variant}/ become rows with their variant's name."""
+    root = tmp_path / "results" / "variants" / "complete"
+    files = []
+    for op in OPERATING_POINTS:
+        path = root / "dynamics" / "grade5" / "seed0" / f"{op}.nc"
+        path.parent.mkdir(parents=True, exist_ok=True)
+        write_dynamics(path, "grade5", 0, op)
+        with xr.open_dataset(path) as ds:
+            run = ds.load()
+        run["sideband_amplitude"] = (("mesh_harmonic", "shaft_order"), np.arange(12.0).reshape(2, 6))
+        run["static_transmission_error_p2p"] = ((), 2.5e-5)
+        run = run.assign_coords(mesh_harmonic=[1, 2], shaft_order=[-3, -2, -1, 1, 2, 3])
+        run.attrs["teeth_driving"] = 35
+        path.unlink()
+        run.to_netcdf(path)
+        files.append(path)
+    contact = root / "contact" / "grade5" / "seed0.nc"
+    contact.parent.mkdir(parents=True)
+    write_contact(contact, "grade5", 0)
+    sorted_files = database.variant_files([*files, contact])
+    assert set(sorted_files["complete"]) == {"dynamics", "contact"}
+    tables = database.build_tables(**inputs, variants=sorted_files)
+    dynamics = tables["dynamics"]
+    assert set(dynamics["variant"]) == {"paper", "complete"}
+    paper_only = database.build_tables(**inputs)["dynamics"]
+    pd.testing.assert_frame_equal(
+        dynamics[dynamics["variant"] == "paper"].drop(columns="static_transmission_error_p2p_m")
+        .reset_index(drop=True), paper_only)
+    complete = dynamics[dynamics["variant"] == "complete"]
+    assert len(complete) == len(OPERATING_POINTS)
+    assert np.all(complete["static_transmission_error_p2p_m"] == 2.5e-5)
+    assert dynamics.loc[dynamics["variant"] == "paper", "static_transmission_error_p2p_m"].isna().all()
+    sidebands = tables["sidebands"]
+    assert len(sidebands) == len(OPERATING_POINTS) * 12
+    op = sorted(OPERATING_POINTS)[0]
+    row = sidebands[(sidebands["operating_point"] == op) & (sidebands["mesh_harmonic"] == 2)
+                    & (sidebands["shaft_order"] == -1)].iloc[0]
+    f_m = 35 * OPERATING_POINTS[op][1] / 60
+    assert row["frequency_Hz"] == pytest.approx(2 * f_m - f_m / 35)
+    assert row["amplitude_m_s2"] == 8.0
+    assert set(tables["contact"]["variant"]) == {"paper", "complete"}
+    with pytest.raises(DataError, match="not a file of a model variant"):
+        database.variant_files([tmp_path / "results" / "variants" / "complete" / "mesh" / "g" / "seed0.nc"])

@@ -17,26 +17,42 @@ from pathlib import Path
 import pytest
 
 from roughgear import slices
-from roughgear.config import load_config, surface_names, validate_config
+from roughgear.config import load_config, surface_names, validate_config, variant_names, variant_surfaces
 from roughgear.errors import ConfigError
 
 ROOT = Path(__file__).resolve().parents[1]
 BASE = load_config(ROOT / "config" / "config.yaml")
 
-GEAR_SHAPE = {"mesh", "dynamics", "map_part", "sensitivity_batch"}
+GEAR_SHAPE = {"mesh", "dynamics", "map_part", "sensitivity_batch", "mesh_variant",
+              "dynamics_variant", "deviations"}
 CHAIN = {"map_part", "sensitivity_batch"}
-MAP_SURFACE = {"surface", "table2", "map_part", "maps", "sensitivity_batch"}
+MAP_SURFACE = {"surface", "table2", "map_part", "maps", "sensitivity_batch", "surface_variant"}
 
 # key pattern (fnmatch, first match wins) -> the rules whose slice it changes
 EXPECTED: list[tuple[str, set[str]]] = [
-    ("base_seed", {"surface", "table2"} | CHAIN),
+    ("base_seed", {"surface", "table2", "surface_variant", "deviations"} | CHAIN),
     ("surface_defaults.realisations", set()),  # the targets, not a job's inputs
-    ("surface_defaults.grid_points", {"surface", "table2"}),  # the maps have their own grid
-    ("surface_defaults.sample_length", MAP_SURFACE | {"contact", "mesh"}),
-    ("surface_defaults.gamma", MAP_SURFACE | {"contact"}),
+    # the maps have their own grid
+    ("surface_defaults.grid_points", {"surface", "table2", "surface_variant"}),
+    ("surface_defaults.sample_length", MAP_SURFACE | {"contact", "mesh", "contact_variant",
+                                                      "mesh_variant"}),
+    ("surface_defaults.gamma", MAP_SURFACE | {"contact", "contact_variant"}),
     ("surface_defaults.*", MAP_SURFACE),
     ("surfaces.*.Ra_measured", {"table2"}),
-    ("surfaces.*", {"surface", "table2"}),
+    ("surfaces.*.accuracy_grade", {"deviations"}),
+    ("surfaces.*.deviation_fraction", {"deviations"}),
+    ("surfaces.*", {"surface", "table2", "surface_variant"}),
+    # the contact tree of a variant: its choices reach its contact and mesh jobs; flanks and
+    # the surfaces and seeds choose inputs and targets, not params
+    ("variants.complete.material", {"contact_variant", "mesh_variant"}),
+    ("variants.complete.contact_law", {"mesh_variant"}),
+    ("variants.complete.rough_pressure_area", {"mesh_variant"}),
+    ("variants.*.deviations", {"dynamics_variant"}),
+    ("variants.*", set()),
+    ("deviations.hunting_periods", {"dynamics_variant"}),
+    ("deviations.sideband_orders", {"dynamics_variant"}),
+    ("deviations.static_samples_per_period", {"dynamics_variant"}),
+    ("deviations.*", {"deviations"}),
     ("asperities.eq5_factor", {"asperities"} | CHAIN),
     ("asperities.catalogue_levels", {"asperities"}),
     ("asperities.figure_level_fraction", {"contact_figures"}),
@@ -52,11 +68,14 @@ EXPECTED: list[tuple[str, set[str]]] = [
     ("bem.*", {"contact_bem"}),
     ("materials.gear_steel.hardness", {"contact"} | CHAIN),  # not the teeth's elasticity
     ("materials.gear_steel.*", {"contact", "mesh"} | CHAIN),
+    ("materials.case_hardened_steel.hardness", {"contact_variant"}),
+    ("materials.case_hardened_steel.*", {"contact_variant", "mesh_variant"}),
     ("materials.cast_iron.*", {"contact"}),
     # the dynamics slice carries the whole gear section (its files record it)
-    ("contact.material+gear.material", {"contact", "mesh", "dynamics"} | CHAIN),
+    # (the variants name their own material; their dynamics slice records the gear section)
+    ("contact.material+gear.material", {"contact", "mesh", "dynamics", "dynamics_variant"} | CHAIN),
     ("contact.summary_loads", {"contact_summary"}),
-    ("contact.*", {"contact"} | CHAIN),
+    ("contact.*", {"contact", "contact_variant"} | CHAIN),
     ("specimens.material", {"contact"}),
     ("specimens.nominal_area", {"contact"}),
     ("specimens.roughness_from", {"surface"}),
@@ -66,16 +85,19 @@ EXPECTED: list[tuple[str, set[str]]] = [
     # G of the profile is not used while roughness_from = Ra (G3 is fitted to Ra)
     ("specimens.cases.*.fractal_roughness_profile", set()),
     ("specimens.cases.*", {"surface"}),
-    ("gear.mass_*", {"dynamics"} | CHAIN),
-    ("gear.inertia_*", {"dynamics"} | CHAIN),
+    ("gear.mass_*", {"dynamics", "dynamics_variant"} | CHAIN),
+    ("gear.inertia_*", {"dynamics", "dynamics_variant"} | CHAIN),
     ("gear.*", GEAR_SHAPE),
-    ("mesh.*", {"mesh"} | CHAIN),
-    ("operating_points.*.torque", {"dynamics", "quasi_static"}),
-    ("operating_points.*.speed_rpm", {"dynamics"}),
+    # the variants set their own contact law and pressure area
+    ("mesh.contact_law", {"mesh"} | CHAIN),
+    ("mesh.rough_pressure_area", {"mesh"} | CHAIN),
+    ("mesh.*", {"mesh", "mesh_variant"} | CHAIN),
+    ("operating_points.*.torque", {"dynamics", "quasi_static", "dynamics_variant"}),
+    ("operating_points.*.speed_rpm", {"dynamics", "dynamics_variant"}),
     ("dynamics.figure_operating_point", set()),  # an input of dynamics_figures, not a param
     ("dynamics.figure_mesh_periods", {"dynamics_figures"}),
-    ("dynamics.harmonics", {"dynamics", "dynamics_figures"} | CHAIN),
-    ("dynamics.*", {"dynamics"} | CHAIN),
+    ("dynamics.harmonics", {"dynamics", "dynamics_figures", "dynamics_variant"} | CHAIN),
+    ("dynamics.*", {"dynamics", "dynamics_variant"} | CHAIN),
     ("maps.recommendation.*", {"maps"}),
     ("maps.surface.*", {"map_part", "maps", "sensitivity_batch"}),
     ("maps.*", {"map_part", "maps"}),
@@ -92,16 +114,24 @@ OWN_VALUE = {
     "maps.base.fractal_dimension": 2.45, "maps.base.fractal_roughness": 3.1623e-10,
     "bem.enabled": "true", "dynamics.figure_operating_point": "op1", "bem.seeds": [0, 1],
     "sensitivity.base_samples": 512, "sensitivity.morris.levels": 6,
+    "variants.complete.material": "cast_iron", "deviations.edition": "1995",
+    "variants.complete.surfaces": ["grade5", "grade6", "grade7"],
+    "variants.complete_deviations.surfaces": ["grade5"], "variants.complete.seeds": [0, 1, 2],
+    "variants.complete_deviations.seeds": [0],
+    "dynamics.max_discard_periods": 2001,
 }
 ENUMS = {"contact.plastic_stiffness": "zero", "contact.traditional.variant": "T2_literal",
          "contact.traditional.elastic_stiffness": "jiang", "specimens.roughness_from": "profile_G",
          "mesh.lambda_c.model": "paper", "mesh.lambda_c.half_width": "printed",
          "mesh.contact_law": "series", "mesh.rough_pressure_area": "patch",
+         "variants.complete.contact_law": "paper", "variants.complete.rough_pressure_area": "patch",
          "dynamics.contact_model": "traditional", "dynamics.coupling": "update",
          "dynamics.vertical_axis": "y", "maps.recommendation.metric": "peak_to_peak_acceleration"}
 # leaves with nothing to change to here (a file path or an empty mapping of files)
 NO_CHANGE = {"validation.measured_vibration", "specimens.cases.grinding.measured_stiffness",
-             "specimens.cases.milling.measured_stiffness"}
+             "specimens.cases.milling.measured_stiffness",
+             # the only other value, null, needs the contact keys of its own
+             "variants.complete_deviations.contact_of", "variants.complete.contact_of"}
 
 
 def leaves(mapping, prefix=()):
@@ -145,7 +175,20 @@ def changed(config, key, value):
 def all_slices(config):
     out = {}
     for rule in slices.RULE_SLICES:
-        if rule in slices.WILDCARD_RULES:
+        wildcards = slices.WILDCARD_RULES.get(rule, ())
+        if "variant" in wildcards:
+            # the contact stages run for the variants with a contact of their own
+            own = rule != "dynamics_variant"
+            for variant in (v for v in variant_names(config)
+                            if not own or config["variants"][v]["contact_of"] is None):
+                for name in variant_surfaces(config, variant):
+                    out[(rule, variant, name)] = slices.rule_slice(rule, config, variant=variant,
+                                                                   surface=name)
+        elif rule == "deviations":  # the graded surfaces
+            for name in config["surfaces"]:
+                if config["surfaces"][name].get("accuracy_grade") is not None:
+                    out[(rule, name)] = slices.rule_slice(rule, config, surface=name)
+        elif wildcards:
             for name in surface_names(config):
                 out[(rule, name)] = slices.rule_slice(rule, config, surface=name)
         else:
@@ -183,7 +226,8 @@ def test_a_key_changes_the_slices_of_exactly_its_rules(key):
         except ConfigError:
             continue
         got = all_slices(config)
-        moved = {name[0] for name in REFERENCE if REFERENCE[name] != got[name]}
+        # a job that a change adds or removes (variants.*.surfaces) is a target, not a param
+        moved = {name[0] for name in REFERENCE if name in got and REFERENCE[name] != got[name]}
         assert moved == expected_rules(pattern_key), f"{key}: {value!r} -> {new!r}"
         return
     pytest.fail(f"{key}: no valid other value among {new_values(key, value)!r}")

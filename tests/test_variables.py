@@ -1,6 +1,8 @@
 """``docs/results.md`` lists exactly the variables of ``roughgear.variables``, with their units.
 
-The document heads a section per netCDF file with its path in backticks; the section's
+The document heads a section per netCDF file with its path in backticks (several paths in
+one heading share the section: a file of the paper's model and its twin in the model
+variants' tree); the section's
 tables whose first column is ``variable`` or ``coordinate`` list the file's data variables
 and coordinates, several names of the same units to a row, ``a_{b,c}`` for ``a_b`` and
 ``a_c``. Every file of the catalogue must have a section that lists exactly its variables
@@ -46,12 +48,16 @@ def documented(text: str) -> dict[str, dict[str, dict[str, str]]]:
     path = role = None
     for line in text.splitlines():
         if line.startswith("#"):
+            # a heading names the file(s) its section documents: several paths share it
+            # (the paper's file and its twin in a model variant's tree)
             paths = re.findall(r"`([^`]+\.nc)`", line)
-            path, role = (paths[0] if len(paths) == 1 else None), None
+            path, role = (paths[0] if paths else None), None
             if path is not None:
-                if path in files:
-                    raise ValueError(f"two sections for {path}")
-                files[path] = {"data_vars": {}, "coords": {}}
+                section: dict[str, dict[str, str]] = {"data_vars": {}, "coords": {}}
+                for name in paths:
+                    if name in files:
+                        raise ValueError(f"two sections for {name}")
+                    files[name] = section
             continue
         if not line.startswith("|"):
             role = None
@@ -103,10 +109,14 @@ def test_the_check_sees_a_dropped_variable_a_wrong_unit_and_an_unknown_file():
     dropped = "".join(line for line in text.splitlines(keepends=True)
                       if not line.startswith("| `truncated_radius` |"))
     assert len(dropped) < len(text)
+    # the asperity section documents the paper's file and its twin in the variants' tree
     assert doc_differences(dropped) == [
         "results/asperities/{surface}/seed{seed}.nc (asperities): data_vars truncated_radius "
-        "is not listed"]
-    wrong = text.replace("| `mesh_frequency` | () | Hz |", "| `mesh_frequency` | () | s-1 |")
+        "is not listed",
+        "results/variants/{variant}/asperities/{surface}/seed{seed}.nc (variant_asperities): "
+        "data_vars truncated_radius is not listed"]
+    wrong = text.replace("| `mesh_frequency` | () | Hz | f_m = z_p n / 60 |",
+                         "| `mesh_frequency` | () | s-1 | f_m = z_p n / 60 |")
     assert doc_differences(wrong) == [
         "results/dynamics/{surface}/seed{seed}/{operating_point}.nc (dynamics): mesh_frequency "
         "in 's-1', written in 'Hz'"]

@@ -7,9 +7,24 @@ surface_defaults:
   realisations: 2
 
 surfaces:
-  grade5: {fractal_dimension: 2.5395, fractal_roughness: 1.0191e-9, Ra_measured: 3.164e-7}
-  grade6: {fractal_dimension: 2.5068, fractal_roughness: 8.2493e-10, Ra_measured: 4.059e-7}
-  grade7: {fractal_dimension: 2.4516, fractal_roughness: 2.9945e-10, Ra_measured: 5.111e-7}
+  grade5: {fractal_dimension: 2.5395, fractal_roughness: 1.0191e-9, Ra_measured: 3.164e-7, accuracy_grade: 5}
+  grade6: {fractal_dimension: 2.5068, fractal_roughness: 8.2493e-10, Ra_measured: 4.059e-7, accuracy_grade: 6}
+  grade7: {fractal_dimension: 2.4516, fractal_roughness: 2.9945e-10, Ra_measured: 5.111e-7, accuracy_grade: 7}
+
+# the default's variants, on two grades and one seed
+variants:
+  complete:
+    flanks: 2
+    material: case_hardened_steel
+    contact_law: series
+    rough_pressure_area: hertz_strip
+    surfaces: [grade5, grade7]
+    seeds: [0]
+  complete_deviations:
+    contact_of: complete
+    deviations: true
+    surfaces: [grade5, grade7]
+    seeds: [0]
 
 validation:
   table2_realisations: 10

@@ -55,9 +55,9 @@ __all__ = [
     "shaft_order_amplitudes",
 ]
 
-# bisection halvings of the load-sharing bracket: from a bracket of at most ~1e-3 m this
-# reaches the spacing of doubles near 1e-5 m (about 1.7e-21 m) with room to spare
-_BISECTIONS = 100
+# bisection halvings of the load-sharing bracket: from a bracket of at most ~1e-3 m, 64
+# halvings reach 5e-23 m, below the spacing of doubles near 1e-5 m (about 1.7e-21 m)
+_BISECTIONS = 64
 
 
 @dataclass(frozen=True)
@@ -193,13 +193,22 @@ class LoadedTransmissionError:
 
 def _pair_forces(cols: NDArray[np.float64], deflection: NDArray[np.float64],
                  approach: NDArray[np.float64]) -> NDArray[np.float64]:
-    """F_j at pair deflections ``approach`` (shape (..., J)); 0 at or below zero.
+    """F_j at pair deflections ``approach`` (shape (H, n, J)); 0 at or below zero.
 
-    ``cols`` (..., J, n_d) holds each pair's force curve on the grid ``deflection``,
-    read as :func:`roughgear.dynamics.statics.quasi_static_mesh` reads it (linear in each
-    cell, continued linearly beyond the last node).
+    ``cols`` (n, J, n_d) holds each pair's force curve at each sample position on the grid
+    ``deflection`` (the same in every mesh period), read as
+    :func:`roughgear.dynamics.statics.quasi_static_mesh` reads it (linear in each cell,
+    continued linearly beyond the last node): the arithmetic of
+    :func:`roughgear.interpolate.interp_last_axis`, with the curves indexed as one
+    contiguous (n J, n_d) table instead of broadcast over the periods.
     """
-    force = interp_last_axis(deflection, cols, np.maximum(approach, 0.0), clamp=False)
+    x = np.maximum(approach, 0.0)
+    idx = np.clip(np.searchsorted(deflection, x, side="right") - 1, 0, deflection.size - 2)
+    b = np.maximum((x - deflection[idx]) / (deflection[idx + 1] - deflection[idx]), 0.0)
+    table = cols.reshape(-1, cols.shape[-1])
+    row = np.arange(table.shape[0]).reshape(cols.shape[:-1])
+    lo = table[row, idx]
+    force = lo + b * (table[row, idx + 1] - lo)
     return np.where(approach > 0.0, force, 0.0)
 
 
@@ -253,10 +262,9 @@ def loaded_transmission_error(system: GearSystem, separation: PairSeparation, *,
     e_in = np.where(in_contact[None], e, np.inf)
     lo = np.min(e_in, axis=2)
     hi = np.max(np.where(in_contact[None], e, -np.inf), axis=2) + table.deflection[-1]
-    cols_b = np.broadcast_to(cols[None], (period,) + cols.shape)
 
     def total(delta: NDArray[np.float64]) -> NDArray[np.float64]:
-        forces = _pair_forces(cols_b, table.deflection, delta[..., None] - e)
+        forces = _pair_forces(cols, table.deflection, delta[..., None] - e)
         return np.sum(forces * in_contact[None], axis=2)
 
     capacity = total(hi)
@@ -273,7 +281,7 @@ def loaded_transmission_error(system: GearSystem, separation: PairSeparation, *,
         lo = np.where(below, mid, lo)
         hi = np.where(below, hi, mid)
     delta = hi
-    forces = _pair_forces(cols_b, table.deflection, delta[..., None] - e) * in_contact[None]
+    forces = _pair_forces(cols, table.deflection, delta[..., None] - e) * in_contact[None]
     return LoadedTransmissionError(
         mesh_position=u, transmission_error=delta, pair_force=forces,
         pairs_loaded=np.sum(forces > 0.0, axis=2).astype(np.int64), mesh_force=float(f_total),

@@ -10,19 +10,23 @@ chain (:mod:`roughgear.chain`) both run an operating point through :func:`operat
 from __future__ import annotations
 
 import logging
+import math
 from collections.abc import Mapping
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
+from roughgear.dynamics.deviations import PairSeparation, loaded_transmission_error, shaft_order_amplitudes
 from roughgear.dynamics.signals import RecordMetrics, record_metrics
 from roughgear.dynamics.simulation import DynamicResult, StepRule, simulate
 from roughgear.dynamics.system import DOF_NAMES, GearSystem
 from roughgear.dynamics.tables import PairForceTable, secant_stiffness_table
 from roughgear.gear.geometry import GearGeometry
 
-__all__ = ["gear_system", "operating_point"]
+__all__ = ["gear_system", "operating_point", "HuntingRecord", "hunting_operating_point",
+           "static_transmission_error_p2p"]
 
 log = logging.getLogger("roughgear")
 
@@ -52,7 +56,9 @@ def operating_point(pair_force: PairForceTable, table_forces: NDArray[np.float64
                     geometry: GearGeometry, *, gear: Mapping[str, Any],
                     dynamics: Mapping[str, Any], torque: float, speed_rpm: float,
                     contact_law_limit: float = float("nan"),
-                    where: str = "dynamics") -> tuple[DynamicResult, RecordMetrics]:
+                    where: str = "dynamics", separation: PairSeparation | None = None,
+                    record_periods: int | None = None,
+                    output_rate: float | None = None) -> tuple[DynamicResult, RecordMetrics]:
     """Steady-state dynamics at (``torque`` N m, ``speed_rpm``) and the record's metrics.
 
     Parameters
@@ -70,6 +76,11 @@ def operating_point(pair_force: PairForceTable, table_forces: NDArray[np.float64
         Pair force beyond which the contact law is extrapolated, N (NaN: none).
     where : str
         What the run is, for messages.
+    separation : PairSeparation or None
+        No-load separation of every pair (flank deviations); None: none.
+    record_periods, output_rate : int, float or None
+        Recorded mesh periods and output rate (Hz); None: ``dynamics["record_periods"]``
+        and ``dynamics["output_rate"]``.
 
     Returns
     -------
@@ -81,15 +92,16 @@ def operating_point(pair_force: PairForceTable, table_forces: NDArray[np.float64
         system, float(speed_rpm), coupling=dynamics["coupling"],
         mesh_periods_discard=(int(dynamics["min_discard_periods"]),
                               int(dynamics["max_discard_periods"])),
-        mesh_periods_record=int(dynamics["record_periods"]),
+        mesh_periods_record=int(dynamics["record_periods"] if record_periods is None else record_periods),
         step_rule=StepRule(steps_per_mesh_period=int(dynamics["steps_per_mesh_period"]),
                            stability_factor=float(dynamics["stability_factor"])),
-        output_rate=float(dynamics["output_rate"]),
+        output_rate=float(dynamics["output_rate"] if output_rate is None else output_rate),
         steady_state_tolerance=float(dynamics["steady_state_tolerance"]),
+        separation=separation,
     )
     vertical = DOF_NAMES.index(f"{dynamics['vertical_axis']}_driving")
     metrics = record_metrics(
-        result.acceleration[:, vertical], float(dynamics["output_rate"]), result.mesh_frequency,
+        result.acceleration[:, vertical], result.output_rate, result.mesh_frequency,
         int(dynamics["harmonics"]), mesh_stiffness=result.mesh_stiffness,
         contact_lost=result.contact_lost, mesh_force=result.mesh_force,
         pairs_in_contact=result.pairs_in_contact, contact_law_limit=contact_law_limit,
@@ -99,3 +111,105 @@ def operating_point(pair_force: PairForceTable, table_forces: NDArray[np.float64
                  "contact law is extrapolated there", where,
                  100 * metrics.fraction_beyond_contact_curve, contact_law_limit)
     return result, metrics
+
+
+@dataclass(frozen=True)
+class HuntingRecord:
+    """What a run over whole hunting periods adds to :class:`RecordMetrics`.
+
+    Attributes
+    ----------
+    samples_per_period : int
+        Output samples per mesh period (the output rate is this times f_m).
+    mesh_harmonics, shaft_orders : ndarray of int
+        h and k of the sidebands h f_m + k f_shaft (driving shaft, f_shaft = f_m / z_p).
+    sideband_amplitude : ndarray, shape (len(mesh_harmonics), len(shaft_orders))
+        Amplitude of the vertical acceleration at each sideband, m/s^2.
+    static_transmission_error_p2p : float
+        Peak-to-peak over a hunting period of the loaded static transmission error at the
+        run's torque, with the separations, m.
+    """
+
+    samples_per_period: int
+    mesh_harmonics: NDArray[np.int64]
+    shaft_orders: NDArray[np.int64]
+    sideband_amplitude: NDArray[np.float64]
+    static_transmission_error_p2p: float
+
+
+def hunting_operating_point(pair_force: PairForceTable, table_forces: NDArray[np.float64],
+                            geometry: GearGeometry, *, gear: Mapping[str, Any],
+                            dynamics: Mapping[str, Any], deviations: Mapping[str, Any],
+                            torque: float, speed_rpm: float, separation: PairSeparation | None,
+                            contact_law_limit: float = float("nan"), where: str = "dynamics",
+                            static_p2p: float | None = None,
+                            ) -> tuple[DynamicResult, RecordMetrics, HuntingRecord]:
+    """:func:`operating_point` over whole hunting-tooth periods, with its shaft-order lines.
+
+    The record is ``deviations["hunting_periods"]`` hunting periods H = lcm(z_p, z_g) of
+    mesh periods (1190 for 35/34), sampled at an integer number of samples per mesh period
+    n = ceil(``dynamics["output_rate"]`` / f_m) (so at n f_m, at least the configured rate):
+    every line h f_m + k f_shaft of a gear's shaft is then a bin of the record's spectrum.
+    Without deviations (``separation`` None) the excitation is mesh-periodic and the
+    sidebands are what remains of rounding: the reference the deviations are read against.
+
+    Parameters
+    ----------
+    pair_force, table_forces, geometry, gear, dynamics, torque, speed_rpm, contact_law_limit, where
+        As :func:`operating_point`.
+    deviations : mapping
+        The config's ``deviations`` section (``hunting_periods``, ``sideband_orders``,
+        ``static_samples_per_period``).
+    separation : PairSeparation or None
+        No-load separation of every pair; None: no deviations.
+    static_p2p : float or None
+        The loaded static transmission error's peak-to-peak at this torque if already known
+        (it does not depend on the speed; :func:`static_transmission_error_p2p`).
+
+    Returns
+    -------
+    DynamicResult, RecordMetrics, HuntingRecord
+    """
+    from roughgear.gear.geometry import hunting_period, mesh_frequency
+
+    z_p, z_g = geometry.driving.teeth, geometry.driven.teeth
+    periods = hunting_period(z_p, z_g) * int(deviations["hunting_periods"])
+    f_m = float(mesh_frequency(z_p, float(speed_rpm)))
+    n = math.ceil(float(dynamics["output_rate"]) / f_m - 1e-9)
+    result, metrics = operating_point(
+        pair_force, table_forces, geometry, gear=gear, dynamics=dynamics, torque=torque,
+        speed_rpm=speed_rpm, contact_law_limit=contact_law_limit, where=where,
+        separation=separation, record_periods=periods, output_rate=n * f_m)
+    vertical = DOF_NAMES.index(f"{dynamics['vertical_axis']}_driving")
+    k = int(deviations["sideband_orders"])
+    orders = np.concatenate([np.arange(-k, 0), np.arange(1, k + 1)])
+    harmonics = np.array([1, 2])
+    signal = result.acceleration[:, vertical]
+    sidebands = shaft_order_amplitudes(signal[:periods * n], n, z_p, orders, mesh_orders=harmonics)
+    if static_p2p is None:
+        system = gear_system(pair_force, table_forces, geometry, gear=gear, dynamics=dynamics,
+                             torque=torque)
+        static_p2p = static_transmission_error_p2p(
+            system, separation, int(deviations["static_samples_per_period"]))
+    return result, metrics, HuntingRecord(
+        samples_per_period=n, mesh_harmonics=harmonics, shaft_orders=orders,
+        sideband_amplitude=sidebands, static_transmission_error_p2p=float(static_p2p))
+
+
+def static_transmission_error_p2p(system: GearSystem, separation: PairSeparation | None,
+                                  samples_per_period: int) -> float:
+    """Peak-to-peak of the loaded static transmission error over a hunting period, m.
+
+    With separations the load sharing of every mesh period of the hunting period
+    (:func:`roughgear.dynamics.deviations.loaded_transmission_error`); without, the
+    excitation is mesh-periodic and one mesh period is the whole story
+    (:func:`roughgear.dynamics.statics.quasi_static_mesh`, exact), at the same positions
+    u = k p_b / n.
+    """
+    if separation is None:
+        from roughgear.dynamics.statics import quasi_static_mesh
+
+        u = np.arange(samples_per_period) * (system.geometry.base_pitch / samples_per_period)
+        return float(np.ptp(quasi_static_mesh(system, u).transmission_error))
+    return loaded_transmission_error(system, separation,
+                                     samples_per_period=samples_per_period).peak_to_peak

@@ -35,7 +35,8 @@ from numpy.typing import NDArray
 
 from roughgear.errors import ConfigError
 
-__all__ = ["FlankTolerances", "flank_tolerances", "ToothDeviations", "draw_deviations"]
+__all__ = ["FlankTolerances", "flank_tolerances", "ToothDeviations", "draw_deviations",
+           "deviation_rng", "PairDeviations", "pair_deviations"]
 
 Edition = Literal["2013", "1995"]
 
@@ -241,3 +242,43 @@ def draw_deviations(rng: np.random.Generator, teeth: int, tolerances: FlankToler
         profile_form=form, form_phase=form_phase, form_waves=int(form_waves),
         eccentricity=scale * eccentricity_share,
     )
+
+
+def deviation_rng(base_seed: int, seed: int) -> np.random.Generator:
+    """Generator of the flank deviations of realisation ``seed``: ``SeedSequence(base_seed, spawn_key=(seed, 2))``.
+
+    Independent of the surface phases (spawn key ``(seed,)``) and of the mating flank's
+    (``(seed, 1)``): the gears of realisation ``seed`` have their own pitch and profile errors.
+    """
+    return np.random.default_rng(np.random.SeedSequence(int(base_seed), spawn_key=(int(seed), 2)))
+
+
+@dataclass(frozen=True)
+class PairDeviations:
+    """Tolerances and drawn deviations of both gears of a pair (driving first)."""
+
+    tolerances_driving: FlankTolerances
+    tolerances_driven: FlankTolerances
+    driving: ToothDeviations
+    driven: ToothDeviations
+
+
+def pair_deviations(teeth_driving: int, teeth_driven: int, module: float, face_width: float,
+                    grade: int, fraction: float, base_seed: int, seed: int, *,
+                    edition: Edition = "2013", eccentricity_share: float = 0.5,
+                    form_waves: int = 2) -> PairDeviations:
+    """Seeded deviations of every tooth of both gears of a spur pair of one grade.
+
+    Each gear's tolerances come from its own reference diameter d = z m
+    (:func:`flank_tolerances`); the driving gear's teeth are drawn first, then the driven
+    gear's, from :func:`deviation_rng` (:func:`draw_deviations`, the same ``fraction`` of
+    every tolerance for both).
+    """
+    rng = deviation_rng(base_seed, seed)
+    tolerances, drawn = [], []
+    for teeth in (teeth_driving, teeth_driven):
+        tol = flank_tolerances(teeth * module, module, face_width, grade, edition=edition)
+        tolerances.append(tol)
+        drawn.append(draw_deviations(rng, teeth, tol, fraction=fraction,
+                                     eccentricity_share=eccentricity_share, form_waves=form_waves))
+    return PairDeviations(tolerances[0], tolerances[1], drawn[0], drawn[1])

@@ -14,14 +14,15 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-from roughgear.dynamics import DOF_NAMES, PairForceTable
+from roughgear.dynamics import DOF_NAMES, PairForceTable, PairSeparation
 from roughgear.dynamics.run import operating_point as run_operating_point
 from roughgear.errors import NumericalError
 from roughgear.gear.geometry import GearPair, gear_geometry
 from roughgear.io import check_finite, provenance_attributes
 from roughgear.variables import describe
 
-__all__ = ["dynamics_job", "dynamics_summary_job", "SCALARS"]
+__all__ = ["dynamics_job", "dynamics_summary_job", "variant_dynamics_job",
+           "variant_dynamics_summary_job", "SCALARS"]
 
 SCALARS = ("rms_acceleration", "peak_to_peak_acceleration", "max_mesh_stiffness",
            "mean_mesh_stiffness", "min_mesh_stiffness", "mesh_frequency")
@@ -56,34 +57,51 @@ def dynamics_job(mesh_ds: xr.Dataset, *, gear: Mapping[str, Any], dynamics: Mapp
         ``mean_mesh_stiffness``, ``min_mesh_stiffness`` and ``mesh_frequency``.
     """
     torque, speed = float(operating_point["torque"]), float(operating_point["speed_rpm"])
-    model = dynamics["contact_model"]
     where = (f"dynamics {mesh_ds.attrs.get('surface', '')} seed {mesh_ds.attrs.get('seed', '')} "
              f"operating point {name}")
-    pair_force = PairForceTable(position=mesh_ds["position"].values,
-                                deflection=mesh_ds["deflection"].values,
-                                force=mesh_ds["pair_force"].sel(contact_model=model).values)
-    # pair force above which the rough contact law is extrapolated beyond its stage-3
-    # curve (NaN for the smooth Hertz law, which has none)
-    limit = (float(mesh_ds["contact_law_limit"].sel(contact_model=model))
-             if "contact_law_limit" in mesh_ds else float("nan"))
+    pair_force, limit = _pair_law(mesh_ds, dynamics["contact_model"])
     result, metrics = run_operating_point(
         pair_force, mesh_ds["force"].values, gear_geometry(GearPair.from_section(gear)),
         gear=gear, dynamics=dynamics, torque=torque, speed_rpm=speed, contact_law_limit=limit,
         where=where)
+    return _run_dataset(result, metrics, mesh_ds, gear=gear, dynamics=dynamics,
+                        operating_point=operating_point, name=name, where=where)
+
+
+def _pair_law(mesh_ds: xr.Dataset, model: str) -> tuple[PairForceTable, float]:
+    """The pair force table of ``model`` and the pair force beyond which its rough contact law
+    is extrapolated past its stage-3 curve (NaN for the smooth Hertz law, which has none)."""
+    pair_force = PairForceTable(position=mesh_ds["position"].values,
+                                deflection=mesh_ds["deflection"].values,
+                                force=mesh_ds["pair_force"].sel(contact_model=model).values)
+    limit = (float(mesh_ds["contact_law_limit"].sel(contact_model=model))
+             if "contact_law_limit" in mesh_ds else float("nan"))
+    return pair_force, limit
+
+
+def _run_dataset(result: Any, metrics: Any, mesh_ds: xr.Dataset, *, gear: Mapping[str, Any],
+                 dynamics: Mapping[str, Any], operating_point: Mapping[str, float], name: str,
+                 where: str, kind: str = "dynamics", stored: int | None = None,
+                 extra: Mapping[str, Any] | None = None,
+                 extra_coords: Mapping[str, Any] | None = None) -> xr.Dataset:
+    """The dataset of one run: the first ``stored`` output samples (all: None) of the time
+    series, the spectrum and scalars of the whole record, ``extra`` variables."""
+    torque, speed = float(operating_point["torque"]), float(operating_point["speed_rpm"])
+    keep = slice(None, stored)
     k = result.mesh_stiffness
     in_contact = ~result.contact_lost
     frequency, amplitude = metrics.frequency, metrics.amplitude
     harmonics = metrics.harmonic_amplitude
     beyond_curve = metrics.fraction_beyond_contact_curve
-    data: dict[str, Any] = {f"acceleration_{dof}": ("time", result.acceleration[:, column])
+    data: dict[str, Any] = {f"acceleration_{dof}": ("time", result.acceleration[keep, column])
                             for column, dof in enumerate(DOF_NAMES)}
     data.update({
-        "mesh_force": ("time", result.mesh_force),
-        "transmission_error": ("time", result.transmission_error),
-        "mesh_stiffness": ("time", k),
-        "mesh_stiffness_secant": ("time", result.mesh_stiffness_secant),
-        "pairs_in_contact": ("time", result.pairs_in_contact.astype(np.int8)),
-        "contact_lost": ("time", result.contact_lost.astype(np.int8)),
+        "mesh_force": ("time", result.mesh_force[keep]),
+        "transmission_error": ("time", result.transmission_error[keep]),
+        "mesh_stiffness": ("time", k[keep]),
+        "mesh_stiffness_secant": ("time", result.mesh_stiffness_secant[keep]),
+        "pairs_in_contact": ("time", result.pairs_in_contact[keep].astype(np.int8)),
+        "contact_lost": ("time", result.contact_lost[keep].astype(np.int8)),
         "amplitude": ("frequency", amplitude),
         "harmonic_amplitude": ("harmonic", harmonics),
         "rms_acceleration": ((), metrics.rms_acceleration),
@@ -93,11 +111,13 @@ def dynamics_job(mesh_ds: xr.Dataset, *, gear: Mapping[str, Any], dynamics: Mapp
         "min_mesh_stiffness": ((), metrics.min_mesh_stiffness),
         "mesh_frequency": ((), result.mesh_frequency),
     })
+    data.update(extra or {})
     ds = describe(xr.Dataset(data, coords={
-        "time": ("time", result.time - result.time[0]),
+        "time": ("time", (result.time - result.time[0])[keep]),
         "frequency": ("frequency", frequency),
         "harmonic": ("harmonic", np.arange(1, harmonics.size + 1)),
-    }), "dynamics")
+        **(extra_coords or {}),
+    }), kind)
     ds.attrs.update(provenance_attributes(
         f"gear dynamics of {mesh_ds.attrs.get('surface', '')} seed {mesh_ds.attrs.get('seed', '')} "
         f"at {name}",
@@ -123,7 +143,8 @@ def dynamics_job(mesh_ds: xr.Dataset, *, gear: Mapping[str, Any], dynamics: Mapp
     return ds
 
 
-def dynamics_summary_job(datasets: Sequence[xr.Dataset]) -> xr.Dataset:
+def dynamics_summary_job(datasets: Sequence[xr.Dataset], *, extra: Sequence[str] = (),
+                         kind: str = "dynamics_summary") -> xr.Dataset:
     """Scalars and spectra of every run over (surface, seed, operating_point).
 
     Spectra are stacked on the mesh-order axis f / f_m. A record of P whole mesh periods
@@ -135,6 +156,9 @@ def dynamics_summary_job(datasets: Sequence[xr.Dataset]) -> xr.Dataset:
     ------
     ValueError
         If the runs were recorded over different numbers of mesh periods.
+
+    ``extra`` names further run variables to stack (the variants' shaft-order lines), into
+    a summary of catalogue kind ``kind``.
     """
     periods = {int(ds.attrs["periods_recorded"]) for ds in datasets}
     if len(periods) != 1:
@@ -144,7 +168,7 @@ def dynamics_summary_job(datasets: Sequence[xr.Dataset]) -> xr.Dataset:
     first = datasets[0]
 
     def one_run(ds: xr.Dataset) -> xr.Dataset:
-        run = ds[list(SCALARS) + ["harmonic_amplitude"]].reset_coords(drop=True)
+        run = ds[list(SCALARS) + ["harmonic_amplitude", *extra]].reset_coords(drop=True)
         run["amplitude"] = xr.DataArray(ds["amplitude"].values[:n_bins], dims="order")
         run = run.assign_coords(order=order, harmonic=ds["harmonic"].values)
         index = {"surface": [ds.attrs["surface"]], "seed": [int(ds.attrs["seed"])],
@@ -162,12 +186,79 @@ def dynamics_summary_job(datasets: Sequence[xr.Dataset]) -> xr.Dataset:
                           operating_point=ds["operating_point"].values.astype(str))
     # the file's variable order of earlier versions (byte-identical files across versions)
     coordinates = ("harmonic", "surface", "seed", "operating_point", "torque", "speed", "order")
+    coordinates += tuple(name for name in ds.coords if name not in coordinates)
     ds = describe(xr.Dataset(
-        {name: ds[name].variable for name in (*SCALARS, "harmonic_amplitude", "amplitude")},
-        coords={name: ds[name].variable for name in coordinates}), "dynamics_summary")
+        {name: ds[name].variable for name in (*SCALARS, "harmonic_amplitude", "amplitude", *extra)},
+        coords={name: ds[name].variable for name in coordinates}), kind)
     ds.attrs.update(
         provenance_attributes("gear dynamics of every surface, seed and operating point"))
     for key in ("contact_model", "coupling", "vertical_axis"):
         ds.attrs[key] = first.attrs[key]
     ds.attrs["teeth_driving"] = int(first.attrs["teeth_driving"])
+    return ds
+
+
+def variant_dynamics_job(mesh_ds: xr.Dataset, separation: PairSeparation | None, *,
+                         gear: Mapping[str, Any], dynamics: Mapping[str, Any],
+                         deviations: Mapping[str, Any], operating_point: Mapping[str, float],
+                         name: str = "", variant: str = "",
+                         static_p2p: Mapping[float, float] | None = None,
+                         accuracy: Mapping[str, Any] | None = None) -> xr.Dataset:
+    """A model variant's run at one operating point: whole hunting periods, shaft-order lines.
+
+    As :func:`dynamics_job`, but recorded over ``deviations["hunting_periods"]`` hunting
+    periods (:func:`roughgear.dynamics.run.hunting_operating_point`), with the pairs'
+    no-load ``separation`` when given (the variants with deviations; ``accuracy``, the
+    deviations file's ``accuracy_grade`` and ``deviation_fraction``, recorded). The
+    spectrum, RMS, peak-to-peak and harmonics are those of the whole record; the time
+    series hold its first ``dynamics["record_periods"]`` mesh periods (a hunting period of
+    every variable would be several MB per run). ``static_p2p`` caches the static
+    transmission error's peak-to-peak by torque across the operating points of a job (it
+    does not depend on the speed): it is read and filled.
+
+    Returns
+    -------
+    xarray.Dataset
+        The variables of :func:`dynamics_job` plus ``sideband_amplitude`` over
+        (``mesh_harmonic``, ``shaft_order``) and ``static_transmission_error_p2p``; the
+        attributes of :func:`dynamics_job` plus ``variant``, ``deviations`` (1 or 0),
+        ``samples_per_mesh_period``, ``output_rate`` (Hz) and ``hunting_period``.
+    """
+    from roughgear.dynamics.run import hunting_operating_point
+
+    torque, speed = float(operating_point["torque"]), float(operating_point["speed_rpm"])
+    where = (f"variant {variant} dynamics {mesh_ds.attrs.get('surface', '')} seed "
+             f"{mesh_ds.attrs.get('seed', '')} operating point {name}")
+    pair_force, limit = _pair_law(mesh_ds, dynamics["contact_model"])
+    cache = {} if static_p2p is None else static_p2p
+    result, metrics, lines = hunting_operating_point(
+        pair_force, mesh_ds["force"].values, gear_geometry(GearPair.from_section(gear)),
+        gear=gear, dynamics=dynamics, deviations=deviations, torque=torque, speed_rpm=speed,
+        separation=separation, contact_law_limit=limit, where=where,
+        static_p2p=cache.get(torque))
+    cache[torque] = lines.static_transmission_error_p2p
+    ds = _run_dataset(
+        result, metrics, mesh_ds, gear=gear, dynamics=dynamics, operating_point=operating_point,
+        name=name, where=where, kind="variant_dynamics",
+        stored=int(dynamics["record_periods"]) * lines.samples_per_period,
+        extra={"sideband_amplitude": (("mesh_harmonic", "shaft_order"), lines.sideband_amplitude),
+               "static_transmission_error_p2p": ((), lines.static_transmission_error_p2p)},
+        extra_coords={"mesh_harmonic": ("mesh_harmonic", lines.mesh_harmonics),
+                      "shaft_order": ("shaft_order", lines.shaft_orders)})
+    ds.attrs.update(variant=variant, deviations=int(separation is not None),
+                    samples_per_mesh_period=lines.samples_per_period, output_rate=result.output_rate,
+                    hunting_period=int(result.periods_recorded // int(deviations["hunting_periods"])))
+    if separation is not None and accuracy is not None:
+        ds.attrs.update(accuracy_grade=int(accuracy["accuracy_grade"]),
+                        deviation_fraction=float(accuracy["deviation_fraction"]))
+    ds.attrs["units_of_attributes"] += "; output_rate Hz"
+    return ds
+
+
+def variant_dynamics_summary_job(datasets: Sequence[xr.Dataset]) -> xr.Dataset:
+    """:func:`dynamics_summary_job` of a variant's runs, with their shaft-order lines."""
+    ds = dynamics_summary_job(datasets, extra=("sideband_amplitude", "static_transmission_error_p2p"),
+                              kind="variant_dynamics_summary")
+    ds.attrs["variant"] = str(datasets[0].attrs["variant"])
+    ds.attrs["deviations"] = int(datasets[0].attrs["deviations"])
     return ds

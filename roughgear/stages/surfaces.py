@@ -5,13 +5,14 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
+import numpy as np
 import xarray as xr
 
 from roughgear import surface
 from roughgear.io import check_finite, provenance_attributes
 from roughgear.variables import describe
 
-__all__ = ["surface_job", "measured_surface_job"]
+__all__ = ["surface_job", "measured_surface_job", "two_flank_surface_job"]
 
 
 def surface_job(params: Mapping[str, Any], seed: int, base_seed: int, name: str = "") -> xr.Dataset:
@@ -107,4 +108,61 @@ def measured_surface_job(params: Mapping[str, Any], name: str = "") -> xr.Datase
     ds.attrs["length_unit"] = ("m (fractal_roughness, sample_length, grid_spacing, scan_spacing_*, "
                                "Ra, Sq, Sp, Sv, Sz); rad/m (fit_wavenumber_*)")
     check_finite(ds, f"measured surface {name}")
+    return ds
+
+
+def two_flank_surface_job(flank: xr.Dataset, params: Mapping[str, Any], name: str = "") -> xr.Dataset:
+    """The equivalent surface of two rough flanks in contact: flank + mating flank.
+
+    Two rough bodies touch where the sum of their heights (each measured from its own mean
+    plane towards the other) reaches the separation of the planes, so the contact of two
+    flanks is that of one rigid flat on the sum (reference sheet "grade deviations and
+    rough mesh", Section 4; Greenwood and Tripp 1967). For a W-M surface the mating flank
+    is realisation ``seed`` of the same (D3, G3) with independent phases
+    (:func:`roughgear.surface.mating_flank_height`); the sum's spectrum is that of
+    G_eq = G 2^(1 / (2 (D - 2))) (:func:`roughgear.surface.equivalent_fractal_roughness`).
+    A measured scan has no second flank: its equivalent is sqrt(2) times the scan, the one
+    surface with the spectrum of the sum of two independent flanks of that finish.
+
+    Parameters
+    ----------
+    flank : xarray.Dataset
+        Stage-1 dataset of the flank (:func:`surface_job` or :func:`measured_surface_job`).
+    params : mapping
+        Resolved surface parameters of a W-M surface (unused for a measured one).
+    name : str
+        Surface name, recorded as an attribute.
+
+    Returns
+    -------
+    xarray.Dataset
+        The stage-1 layout with the equivalent heights; attributes as the flank's with
+        ``fractal_roughness`` = G_eq, the roughness parameters of the sum, ``flanks`` = 2,
+        ``mate`` (how the mating flank was made) and ``flank_Sq`` (m, the single flank's).
+    """
+    z = flank["height"].values
+    seed = int(flank.attrs["seed"])
+    measured = bool(int(flank.attrs.get("measured", 0)))
+    dimension = float(flank.attrs["fractal_dimension"])
+    if measured:
+        mate = "none: sqrt(2) x the scan (the spectrum of two independent flanks)"
+        height = np.sqrt(2.0) * z
+    else:
+        spec = surface.SurfaceSpec.from_parameters(params)
+        base_seed = int(flank.attrs["base_seed"])
+        mate = f"W-M realisation of SeedSequence({base_seed}, spawn_key=({seed}, 1))"
+        height = z + surface.mating_flank_height(spec, base_seed, seed)
+    ds = flank.copy(deep=True)
+    ds["height"] = (("y", "x"), height)
+    ds = describe(ds, "variant_measured_surface" if measured else "variant_surface")
+    g_eq = surface.equivalent_fractal_roughness(dimension, float(flank.attrs["fractal_roughness"]))
+    ds.attrs.update(provenance_attributes(
+        f"equivalent two-flank surface of {name} seed {seed}", dict(params)))
+    ds.attrs.update(flanks=2, mate=mate, flank_Sq=float(flank.attrs["Sq"]), fractal_roughness=g_eq,
+                    **surface.roughness_parameters(height))
+    if not measured:
+        ds.attrs["Ra_expected"] = surface.ra_closed_form(
+            dimension, g_eq, spec.sample_length, spec.gamma, spec.n_max)
+    ds.attrs["length_unit"] = str(flank.attrs["length_unit"]) + "; m (flank_Sq)"
+    check_finite(ds, f"two-flank surface {name} seed {seed}")
     return ds

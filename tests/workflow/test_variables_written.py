@@ -34,7 +34,8 @@ def kind_of(relative: str, dataset: xr.Dataset) -> str | None:
     """Catalogue kind of the file at ``relative`` (``results/...``); None if it has none."""
     kinds = [kind for kind, entry in OUTPUT_FILES.items() if _pattern(entry.path).match(relative)]
     if len(kinds) > 1:  # W-M and measured surfaces share a path; the attribute tells them apart
-        kinds = ["measured_surface" if int(dataset.attrs.get("measured", 0)) else "surface"]
+        measured = bool(int(dataset.attrs.get("measured", 0)))
+        kinds = [kind for kind in kinds if ("measured" in kind) == measured]
     return kinds[0] if kinds else None
 
 
@@ -68,7 +69,8 @@ def test_every_file_of_the_run_holds_the_catalogued_variables_and_attributes(com
     problems, seen = catalogue_differences(completed_run / "results")
     assert not problems, "\n".join(problems[:20])
     # config/test has no measured surface (tests/workflow/test_measured.py runs one)
-    assert seen == set(OUTPUT_FILES) - {"measured_surface"}, sorted(set(OUTPUT_FILES) - seen)
+    unseen = {"measured_surface", "variant_measured_surface"}
+    assert seen == set(OUTPUT_FILES) - unseen, sorted(set(OUTPUT_FILES) - seen)
 
 
 if __name__ == "__main__":

@@ -136,7 +136,10 @@ def test_changing_one_grade_reruns_only_that_grade(completed_run, tmp_path):
 # one output of each stage that computes numbers from a seed (the gathers only copy them)
 RERUN_PATTERNS = ("surfaces/grade5/seed1.nc", "asperities/grade6/seed0.nc", "contact/grade7/seed1.nc",
                   "mesh/grade5/seed0.nc", "dynamics/grade6/seed1/*.nc", "maps/parts/*/seed1.nc",
-                  "maps/sensitivity/batch0.nc", "validation/table2.csv")
+                  "maps/sensitivity/batch0.nc", "validation/table2.csv",
+                  # a model variant's two-flank surface, the deviations and a run with them
+                  "variants/complete/surfaces/grade7/seed0.nc", "deviations/grade5/seed0.nc",
+                  "variants/complete_deviations/dynamics/grade7/seed0/*.nc")
 
 
 def test_same_config_gives_bit_identical_files_at_every_stage(completed_run, tmp_path):
@@ -195,9 +198,14 @@ def test_changing_one_operating_point_reruns_only_what_depends_on_it(completed_r
     assert planned, "a torque change must rerun something"
     # the dynamics (all points of a realisation run in one job), the quasi-static tables
     # (they list the torques), and the gathers and figures that read them
-    allowed_prefixes = ("results/dynamics/", "results/mesh/grade", "results/figures/", "results/roughgear.sqlite")
+    allowed_prefixes = ("results/dynamics/", "results/mesh/grade", "results/figures/", "results/roughgear.sqlite",
+                        "results/variants/")
     assert all(path.startswith(allowed_prefixes) for path in planned), sorted(planned)
     assert all("quasi_static" in path for path in planned if path.startswith("results/mesh/"))
+    # and the same in the model variants' trees: their dynamics and quasi-static tables only
+    variants = [path for path in planned if path.startswith("results/variants/")]
+    assert any("/dynamics/" in path for path in variants)
+    assert all("/dynamics/" in path or path.endswith("quasi_static.nc") for path in variants), variants
     assert not any(path.startswith(("results/surfaces", "results/asperities", "results/contact", "results/maps"))
                    for path in planned)
 

@@ -9,6 +9,11 @@ from roughgear.config import (
     surface_names,
     surface_parameters,
     surface_seeds,
+    variant_contact,
+    variant_names,
+    variant_seeds,
+    variant_settings,
+    variant_surfaces,
     workflow_config,
 )
 from roughgear.errors import ConfigError, DataError
@@ -35,12 +40,26 @@ SYNTHETIC = slices.synthetic_surfaces(CFG)
 MEASURED = [name for name in GRADES if is_measured(CFG, name)]
 SPECIMENS = specimen_names(CFG)
 SURFACES = surface_names(CFG)
+# model variants beside the paper's model (results/variants/{variant}/), and those with a
+# contact of their own (the others use another variant's surfaces to mesh tables)
+VARIANTS = variant_names(CFG)
+CONTACT_VARIANTS = [name for name in VARIANTS if variant_contact(CFG, name) == name]
+# surfaces whose flank deviations some variant uses
+DEVIATION_SURFACES = [
+    name
+    for name in GRADES
+    if any(
+        variant_settings(CFG, v)["deviations"] and name in variant_surfaces(CFG, v)
+        for v in VARIANTS
+    )
+]
 
 
 wildcard_constraints:
     surface="|".join(SURFACES),
     seed=r"\d+",
     dimension=r"\d+",
+    variant="|".join(VARIANTS) or "(?!)",
 
 
 def script_code(script):
@@ -57,7 +76,15 @@ def rule_params(rule):
     wildcards = slices.WILDCARD_RULES.get(rule, ())
     if not wildcards:
         return slices.rule_slice(rule, CFG)
-    sample = {name: SURFACES[0] for name in wildcards}
+    # any valid wildcards, only to learn the slice's keys
+    sample = {"surface": SURFACES[0], "variant": (VARIANTS or [None])[0]}
+    graded = "deviations" == rule  # its surfaces are those with an accuracy grade
+    if graded and not DEVIATION_SURFACES:
+        return {}
+    if graded:
+        sample["surface"] = DEVIATION_SURFACES[0]
+    if "variant" in wildcards and not VARIANTS:
+        return {}
     return {
         key: (lambda wc, key=key: slices.rule_slice(rule, CFG, **dict(wc.items()))[key])
         for key in slices.rule_slice(rule, CFG, **sample)
@@ -92,6 +119,75 @@ def dynamics_targets():
         f"results/dynamics/{name}/seed{seed}/{point}.nc"
         for name in GRADES
         for seed in surface_seeds(CFG, name)
+        for point in OPERATING_POINTS
+    ]
+
+
+def variant_targets(variant):
+    """Every file of model variant `variant`: its contact tree (if its own), its dynamics."""
+    root = f"results/variants/{variant}"
+    pairs = [
+        (name, seed)
+        for name in variant_surfaces(CFG, variant)
+        for seed in variant_seeds(CFG, variant, name)
+    ]
+    files = [
+        f"{root}/dynamics/{name}/seed{seed}/{point}.nc"
+        for name, seed in pairs
+        for point in OPERATING_POINTS
+    ] + [f"{root}/dynamics/summary.nc"]
+    if variant_contact(CFG, variant) == variant:
+        stages = ["asperities", "contact", "mesh"]
+        if variant_settings(CFG, variant)["flanks"] == 2:
+            stages.insert(0, "surfaces")
+        files += [
+            f"{root}/{stage}/{name}/seed{seed}.nc"
+            for stage in stages
+            for name, seed in pairs
+        ]
+        names = variant_surfaces(CFG, variant)
+        files += [f"{root}/contact/{name}/summary.nc" for name in names]
+        files += [f"{root}/mesh/{name}/quasi_static.nc" for name in names]
+    if variant_settings(CFG, variant)["deviations"]:
+        files += [f"results/deviations/{name}/seed{seed}.nc" for name, seed in pairs]
+    return files
+
+
+def variant_seeds_of(pattern):
+    """Input function: the files of every seed the wildcard's variant runs for its surface."""
+    return lambda wc: [
+        pattern.format(variant=wc.variant, surface=wc.surface, seed=seed)
+        for seed in variant_seeds(CFG, wc.variant, wc.surface)
+    ]
+
+
+def variant_flank(wc):
+    """Input function: the surface a variant's asperity search runs on (the equivalent
+    surface of two flanks, or the paper's one flank)."""
+    if variant_settings(CFG, wc.variant)["flanks"] == 2:
+        return f"results/variants/{wc.variant}/surfaces/{wc.surface}/seed{wc.seed}.nc"
+    return f"results/surfaces/{wc.surface}/seed{wc.seed}.nc"
+
+
+def variant_mesh(wc):
+    """Input function: the mesh tables of the variant's contact tree."""
+    contact = variant_contact(CFG, wc.variant)
+    return f"results/variants/{contact}/mesh/{wc.surface}/seed{wc.seed}.nc"
+
+
+def variant_deviations(wc):
+    """Input function: the flank deviations of a variant with deviations (none otherwise)."""
+    if variant_settings(CFG, wc.variant)["deviations"]:
+        return [f"results/deviations/{wc.surface}/seed{wc.seed}.nc"]
+    return []
+
+
+def variant_runs(wc):
+    """Input function: every run of a variant (its surfaces, seeds and operating points)."""
+    return [
+        f"results/variants/{wc.variant}/dynamics/{name}/seed{seed}/{point}.nc"
+        for name in variant_surfaces(CFG, wc.variant)
+        for seed in variant_seeds(CFG, wc.variant, name)
         for point in OPERATING_POINTS
     ]
 
@@ -155,5 +251,6 @@ def all_targets():
         ]
         + ["results/validation/table2.csv", "results/validation/contact_specimens.csv"]
         + list(FIGURES.values())
+        + [path for variant in VARIANTS for path in variant_targets(variant)]
         + EXTRA_TARGETS
     )

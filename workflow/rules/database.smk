@@ -15,6 +15,16 @@ rule database:
         table2="results/validation/table2.csv",
         specimens="results/validation/contact_specimens.csv",
         sensitivity="results/maps/sobol.nc",
+        variants=[
+            path
+            for variant in VARIANTS
+            for path in variant_targets(variant)
+            if "/contact/" in path
+            and "summary" not in path
+            or path.endswith("quasi_static.nc")
+            or "/dynamics/" in path
+            and "summary" not in path
+        ],
         code=script_code("database"),
     output:
         "results/roughgear.sqlite",

@@ -66,6 +66,16 @@ $defs:
         exclusiveMinimum: 0
         maximum: 1.0e-3
         description: "measured arithmetic mean roughness Ra in m (paper Table 2), 0 < Ra <= 1e-3"
+      accuracy_grade:
+        type: integer
+        minimum: 1
+        maximum: 11
+        description: "ISO 1328-1 flank tolerance class of the gears with this finish, 1 to 11: the pitch and profile deviations of the variants with deviations (beyond the paper)"
+      deviation_fraction:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: "share of each ISO 1328-1 tolerance a typical gear of the grade uses, 0 to 1 (default 0.5)"
 
   measured_surface:
     description: "a measured surface read from a topography file instead of (D3, G3)"
@@ -135,6 +145,16 @@ $defs:
         exclusiveMinimum: 0
         maximum: 1.0e-3
         description: "measured arithmetic mean roughness Ra in m, 0 < Ra <= 1e-3"
+      accuracy_grade:
+        type: integer
+        minimum: 1
+        maximum: 11
+        description: "ISO 1328-1 flank tolerance class of the gears with this finish, 1 to 11: the pitch and profile deviations of the variants with deviations (beyond the paper)"
+      deviation_fraction:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: "share of each ISO 1328-1 tolerance a typical gear of the grade uses, 0 to 1 (default 0.5)"
 
 properties:
   base_seed:
@@ -168,6 +188,70 @@ properties:
       if: {required: [topography]}
       then: {$ref: "#/$defs/measured_surface"}
       else: {$ref: "#/$defs/synthetic_surface"}
+
+  variants:
+    type: object
+    default: {}
+    description: "named model variants beside the paper's model, each run for its surfaces, seeds and every operating point under results/variants/{name}/ (docs/model.md, 'Model variants'); the paper's model is the rest of the config"
+    propertyNames:
+      pattern: "^[A-Za-z][A-Za-z0-9_]{0,39}$"
+      not: {const: paper}
+      description: "a name of letters, digits and underscores starting with a letter, at most 40 characters, not 'paper' (the paper's model is the main results tree)"
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      properties:
+        contact_of:
+          type: [string, "null"]
+          default: null
+          description: "another variant whose surfaces, asperities, contact curves and mesh tables this one uses (its own contact keys are then not allowed); null: its own"
+        flanks:
+          type: integer
+          enum: [1, 2]
+          description: "rough flanks in contact: 1 (the paper's Fig. 6: one rough flank on a smooth one) or 2 (the equivalent surface of two independent realisations of the grade)"
+        material:
+          type: string
+          description: "name in materials of both gears for this variant (contact curves and tooth stiffness); default config.contact.material"
+        contact_law:
+          type: string
+          enum: [paper, series]
+          description: "rough contact of a slice (as config.mesh.contact_law); default config.mesh.contact_law"
+        rough_pressure_area:
+          type: string
+          enum: [hertz_strip, patch]
+          description: "series law: the nominal area that loads the rough layer (as config.mesh.rough_pressure_area); default config.mesh.rough_pressure_area"
+        deviations:
+          type: boolean
+          default: false
+          description: "the grade's ISO 1328-1 pitch and profile deviations (surfaces.<name>.accuracy_grade) excite the dynamics"
+        surfaces:
+          type: [array, "null"]
+          items: {type: string}
+          minItems: 1
+          uniqueItems: true
+          default: null
+          description: "surfaces of config.surfaces the variant runs for; null: every one"
+        seeds:
+          type: [array, "null"]
+          items: {type: integer, minimum: 0}
+          minItems: 1
+          uniqueItems: true
+          default: null
+          description: "realisations the variant runs for; null: every realisation of each surface"
+
+  deviations:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: "how the ISO 1328-1 deviations of the variants with deviations are drawn and read (beyond the paper)"
+    properties:
+      edition: {type: string, enum: ["2013", "1995"], default: "2013", description: "ISO 1328-1 edition of the pitch tolerance formulas"}
+      eccentricity_share: {type: number, minimum: 0, maximum: 1, default: 0.5, description: "share of the cumulative pitch deviation that is once per revolution (eccentricity), 0 to 1"}
+      form_waves: {type: integer, minimum: 1, maximum: 20, default: 2, description: "waves of the profile form deviation over the evaluation range, 1 to 20"}
+      positions: {type: integer, minimum: 2, maximum: 2000, default: 65, description: "nodes of the no-load separation along the path of contact, 2 to 2000"}
+      static_samples_per_period: {type: integer, minimum: 1, maximum: 1000, default: 32, description: "mesh positions per mesh period of the loaded static transmission error, 1 to 1000"}
+      hunting_periods: {type: integer, minimum: 1, maximum: 10, default: 1, description: "hunting-tooth periods recorded by every variant's dynamics, 1 to 10 (the paper's model records dynamics.record_periods)"}
+      sideband_orders: {type: integer, minimum: 1, maximum: 10, default: 3, description: "shaft orders k of the sidebands f_m +- k f_shaft reported around f_m and 2 f_m, 1 to 10"}
 
   asperities:
     type: object
@@ -228,6 +312,7 @@ properties:
     description: "named materials (both contacting bodies are of one material)"
     default:
       gear_steel: {youngs_modulus: 2.1e11, poisson_ratio: 0.3, hardness: 9.94e8}
+      case_hardened_steel: {youngs_modulus: 2.1e11, poisson_ratio: 0.3, hardness: 6.84e9}
       cast_iron: {youngs_modulus: 1.3e11, poisson_ratio: 0.27, hardness: 2.2e9}
     propertyNames:
       pattern: "^[A-Za-z][A-Za-z0-9_]*$"

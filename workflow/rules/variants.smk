@@ -1,0 +1,163 @@
+# Model variants beside the paper's model (config `variants`, docs/model.md "Model variants"):
+# the same stages on the variant's contact (two flanks, its material, its contact law), in
+# results/variants/{variant}/ with the layout of results/, and the grade's ISO 1328-1 flank
+# deviations (results/deviations/) in the dynamics of the variants that ask for them. The
+# stage rules are those of the paper's model with the variant's inputs, outputs and params.
+
+
+rule surface_variant:
+    input:
+        flank="results/surfaces/{surface}/seed{seed}.nc",
+        code=script_code("surface_variant"),
+    output:
+        "results/variants/{variant}/surfaces/{surface}/seed{seed}.nc",
+    log:
+        "logs/variants/{variant}/surfaces/{surface}/seed{seed}.log",
+    benchmark:
+        "benchmarks/jobs/variants/{variant}/surfaces/{surface}/seed{seed}.tsv"
+    conda:
+        "../envs/roughgear.yaml"
+    threads: 1
+    resources:
+        mem_mb=lambda wc: 500
+        + surface_parameters(CFG, wc.surface)["grid_points"] ** 2 * 60 // 1_000_000,
+        runtime=5,
+    params:
+        **rule_params("surface_variant"),
+    script:
+        "../scripts/surface_variant.py"
+
+
+use rule asperities as asperities_variant with:
+    input:
+        surface=variant_flank,
+        code=script_code("asperities"),
+    output:
+        "results/variants/{variant}/asperities/{surface}/seed{seed}.nc",
+    log:
+        "logs/variants/{variant}/asperities/{surface}/seed{seed}.log",
+    benchmark:
+        "benchmarks/jobs/variants/{variant}/asperities/{surface}/seed{seed}.tsv"
+
+
+use rule contact as contact_variant with:
+    input:
+        catalogue="results/variants/{variant}/asperities/{surface}/seed{seed}.nc",
+        code=script_code("contact"),
+    output:
+        "results/variants/{variant}/contact/{surface}/seed{seed}.nc",
+    log:
+        "logs/variants/{variant}/contact/{surface}/seed{seed}.log",
+    benchmark:
+        "benchmarks/jobs/variants/{variant}/contact/{surface}/seed{seed}.tsv"
+    params:
+        **rule_params("contact_variant"),
+
+
+use rule contact_summary as contact_summary_variant with:
+    input:
+        curves=variant_seeds_of(
+            "results/variants/{variant}/contact/{surface}/seed{seed}.nc"
+        ),
+        code=script_code("contact_summary"),
+    output:
+        "results/variants/{variant}/contact/{surface}/summary.nc",
+    log:
+        "logs/variants/{variant}/contact/{surface}/summary.log",
+    benchmark:
+        "benchmarks/jobs/variants/{variant}/contact/{surface}/summary.tsv"
+
+
+use rule mesh as mesh_variant with:
+    input:
+        contact="results/variants/{variant}/contact/{surface}/seed{seed}.nc",
+        code=script_code("mesh"),
+    output:
+        "results/variants/{variant}/mesh/{surface}/seed{seed}.nc",
+    log:
+        "logs/variants/{variant}/mesh/{surface}/seed{seed}.log",
+    benchmark:
+        "benchmarks/jobs/variants/{variant}/mesh/{surface}/seed{seed}.tsv"
+    params:
+        **rule_params("mesh_variant"),
+
+
+use rule quasi_static as quasi_static_variant with:
+    input:
+        tables=variant_seeds_of(
+            "results/variants/{variant}/mesh/{surface}/seed{seed}.nc"
+        ),
+        code=script_code("quasi_static"),
+    output:
+        "results/variants/{variant}/mesh/{surface}/quasi_static.nc",
+    log:
+        "logs/variants/{variant}/mesh/{surface}/quasi_static.log",
+    benchmark:
+        "benchmarks/jobs/variants/{variant}/mesh/{surface}/quasi_static.tsv"
+
+
+rule deviations:
+    input:
+        code=script_code("deviations"),
+    output:
+        "results/deviations/{surface}/seed{seed}.nc",
+    log:
+        "logs/deviations/{surface}/seed{seed}.log",
+    benchmark:
+        "benchmarks/jobs/deviations/{surface}/seed{seed}.tsv"
+    conda:
+        "../envs/roughgear.yaml"
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    params:
+        **rule_params("deviations"),
+    script:
+        "../scripts/deviations.py"
+
+
+rule dynamics_variant:
+    input:
+        mesh=variant_mesh,
+        deviations=variant_deviations,
+        code=script_code("dynamics_variant"),
+    output:
+        expand(
+            "results/variants/{{variant}}/dynamics/{{surface}}/seed{{seed}}/{operating_point}.nc",
+            operating_point=OPERATING_POINTS,
+        ),
+    log:
+        "logs/variants/{variant}/dynamics/{surface}/seed{seed}.log",
+    benchmark:
+        "benchmarks/jobs/variants/{variant}/dynamics/{surface}/seed{seed}.tsv"
+    conda:
+        "../envs/roughgear.yaml"
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=15,
+    params:
+        **rule_params("dynamics_variant"),
+    script:
+        "../scripts/dynamics_variant.py"
+
+
+rule dynamics_summary_variant:
+    input:
+        runs=variant_runs,
+        code=script_code("dynamics_summary_variant"),
+    output:
+        "results/variants/{variant}/dynamics/summary.nc",
+    log:
+        "logs/variants/{variant}/dynamics/summary.log",
+    benchmark:
+        "benchmarks/jobs/variants/{variant}/dynamics/summary.tsv"
+    conda:
+        "../envs/roughgear.yaml"
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=5,
+    script:
+        "../scripts/dynamics_summary_variant.py"
