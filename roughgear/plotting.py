@@ -22,7 +22,7 @@ from roughgear.io import atomic_path  # noqa: E402
 __all__ = ["contact_stiffness_figure", "asperity_scales_figure", "relative_error_figure", "mesh_cycle_figure",
            "mesh_stiffness_factors_figure", "max_mesh_stiffness_maps_figure", "vibration_maps_figure",
            "grade_contact_figure", "sobol_indices_figure", "bem_contact_figure",
-           "measured_vibration_figure"]
+           "measured_vibration_figure", "grade_effect_figure"]
 
 COLOURS = {"proposed": "tab:red", "traditional": "tab:blue"}
 
@@ -410,7 +410,8 @@ def sobol_indices_figure(indices: xr.Dataset, ranking: pd.DataFrame, path: str |
 
 
 def bem_contact_figure(pairs: Mapping[str, tuple[xr.Dataset, xr.Dataset]], path: str | Path) -> None:
-    """BEM stiffness K(P) (points) beside the proposed and traditional curves, one panel per surface.
+    """BEM stiffness K(P) (points: interfacial filled, total open) beside the proposed and
+    traditional curves, one panel per surface.
 
     ``pairs`` maps a panel label to (BEM dataset, contact-stage dataset) of one surface and seed.
     """
@@ -422,10 +423,59 @@ def bem_contact_figure(pairs: Mapping[str, tuple[xr.Dataset, xr.Dataset]], path:
                       color=COLOURS[model], label=model if model == "proposed" else
                       f"traditional ({contact.attrs['traditional_variant']})")
         kind = "elastic-plastic" if int(bem.attrs["plasticity"]) else "elastic"
-        ax.loglog(bem["load"].values, bem["stiffness"].values, "ko", markersize=4, label=f"BEM ({kind})")
+        ax.loglog(bem["load"].values, bem["stiffness_interfacial"].values, "ko", markersize=4,
+                  label=f"BEM ({kind}), interfacial -dP/d(mean gap)")
+        ax.loglog(bem["load"].values, bem["stiffness"].values, "o", mfc="none", mec="0.4", markersize=4,
+                  label="BEM, flat's dP/d(approach) (with the patch's sinking)")
         ax.set_title(label, fontsize=10)
         ax.set_xlabel("normal load P (N)")
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=7)
     axes[0][0].set_ylabel("normal contact stiffness K (N/m)")
+    _save(fig, path)
+
+
+def grade_effect_figure(effect: pd.DataFrame, change: pd.DataFrame, path: str | Path) -> None:
+    """The grade effect: RMS and peak-to-peak per grade, operating point and model variant.
+
+    One column per variant, rows RMS and peak-to-peak of the driving gear's vertical
+    acceleration; per operating point the mean over seeds of each grade with its confidence
+    interval (``grade_effect.csv``), and above each group the finest-to-coarsest change in
+    per cent, marked "n.r." where the seeds do not resolve it (``grade_change.csv``).
+    """
+    variants = list(dict.fromkeys(effect["variant"]))
+    grades = list(dict.fromkeys(effect["grade"]))
+    metrics = [("rms_acceleration", "RMS (m/s$^2$)"), ("peak_to_peak_acceleration", "peak-to-peak (m/s$^2$)")]
+    fig, axes = plt.subplots(len(metrics), len(variants), figsize=(4.2 * len(variants), 6.4),
+                             squeeze=False, sharex=True)
+    for col, variant in enumerate(variants):
+        for row, (metric, label) in enumerate(metrics):
+            ax = axes[row, col]
+            data = effect[(effect["variant"] == variant) & (effect["metric"] == metric)]
+            points = list(dict.fromkeys(data["operating_point"]))
+            x = np.arange(len(points))
+            width = 0.8 / max(len(grades), 1)
+            for i, grade in enumerate(grades):
+                one = data[data["grade"] == grade].set_index("operating_point").reindex(points)
+                err = np.vstack([one["mean"] - one["ci_low"], one["ci_high"] - one["mean"]])
+                ax.errorbar(x + (i - (len(grades) - 1) / 2) * width, one["mean"],
+                            yerr=np.nan_to_num(err), fmt="o", capsize=2, label=str(grade))
+            moved = change[(change["variant"] == variant) & (change["metric"] == metric)]
+            moved = moved.set_index("operating_point").reindex(points)
+            # the interval is NaN for one seed: the means then set the scale
+            values = np.concatenate([data["ci_high"].to_numpy(dtype=float), data["mean"].to_numpy(dtype=float)])
+            top = float(np.nanmax(values)) if np.isfinite(values).any() else 1.0
+            for xi, (_, r) in zip(x, moved.iterrows()):
+                text = f"{100 * r['relative_change']:+.0f} %" + ("" if r["resolved"] else " n.r.")
+                ax.text(xi, top * 1.04, text, ha="center", fontsize=7)
+            ax.set_xticks(x, points)
+            ax.set_ylim(0, top * 1.15)
+            ax.grid(True, axis="y", alpha=0.3)
+            if col == 0:
+                ax.set_ylabel(label)
+            if row == 0:
+                ax.set_title(variant)
+    axes[0, 0].legend(fontsize=7, loc="lower left")
+    fig.suptitle("grade effect: mean over seeds and its confidence interval; "
+                 "change finest to coarsest grade (n.r.: not resolved by the seeds)", fontsize=9)
     _save(fig, path)

@@ -233,6 +233,24 @@ def variant_dynamics_parameters(config: Config, variant: str) -> dict[str, Any]:
     })
 
 
+def grade_effect_parameters(config: Config) -> dict[str, Any]:
+    """Config slice of the grade-effect tables: the graded surfaces every variant runs,
+    finest first, the (no deviations, deviations) variant pairs of one contact, the level."""
+    from roughgear.config import variant_contact, variant_names, variant_surfaces
+
+    names = variant_names(config)
+    common = [surface for surface in config["surfaces"]
+              if config["surfaces"][surface].get("accuracy_grade") is not None
+              and all(surface in variant_surfaces(config, v) for v in names)]
+    common.sort(key=lambda surface: int(config["surfaces"][surface]["accuracy_grade"]))
+    splits = [[a, b] for b in names if variant_settings(config, b)["deviations"]
+              for a in names if not variant_settings(config, a)["deviations"]
+              and variant_contact(config, a) == variant_contact(config, b)][:len(names)]
+    return canonical({"grades": common, "splits": splits,
+                      "harmonics": config["dynamics"]["harmonics"],
+                      "conf_level": config["validation"]["grade_effect_conf_level"]})
+
+
 def _bem_labels(config: Config) -> dict[str, Any]:
     from roughgear.config import bem_surfaces
 
@@ -287,6 +305,7 @@ RULE_SLICES: dict[str, Callable[..., dict[str, Any]]] = {
     "mesh_variant": lambda c, variant, surface: {"mesh": mesh_parameters(c, surface, variant)},
     "deviations": lambda c, surface: {"deviations": deviation_parameters(c, surface)},
     "dynamics_variant": lambda c, variant: {"dynamics": variant_dynamics_parameters(c, variant)},
+    "grade_effect": lambda c: {"grade_effect": grade_effect_parameters(c)},
 }
 
 #: Rules whose slice depends on wildcards, and which.

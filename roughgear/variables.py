@@ -246,7 +246,14 @@ _CONTACT_BEM = OutputFile(
                          "normal load of the FFT-BEM solution, scaled to the nominal area"),
         "stiffness": Variable(
             "N m-1", "normal contact stiffness dP/d(approach), centred difference of the BEM load",
-            "dP/d(approach) of the BEM, centred difference of half-width stiffness_step"),
+            "dP/d(approach) of the BEM, centred difference of half-width stiffness_step: the "
+            "roughness layer and the elastic sinking of the finite patch"),
+        "stiffness_interfacial": Variable(
+            "N m-1", "interfacial stiffness -dP/d(mean gap), centred difference of the BEM load",
+            "-dP/d(mean gap) of the BEM: the roughness layer alone, what the asperity models "
+            "describe"),
+        "mean_gap": Variable("m", "mean gap between the flat and the deformed surface (BEM)",
+                             "mean over the patch of the gap at the flat height d"),
         "real_area": Variable("m2", "real contact area (nodes carrying pressure, BEM)",
                               "nodes carrying pressure times the cell area"),
         "plastic_area": Variable("m2", "contact area at the hardness cap (BEM)",

@@ -47,7 +47,11 @@ EXPECTED: list[tuple[str, set[str]]] = [
     ("variants.complete.material", {"contact_variant", "mesh_variant"}),
     ("variants.complete.contact_law", {"mesh_variant"}),
     ("variants.complete.rough_pressure_area", {"mesh_variant"}),
-    ("variants.*.deviations", {"dynamics_variant"}),
+    # which variants have deviations pairs them for the grade-effect split
+    ("variants.*.deviations", {"dynamics_variant", "grade_effect"}),
+    # the grade-effect tables compare the graded surfaces every variant runs
+    ("variants.complete.surfaces", set()),  # changed to the list of every surface: null's meaning
+    ("variants.*.surfaces", {"grade_effect"}),
     ("variants.*", set()),
     ("deviations.hunting_periods", {"dynamics_variant"}),
     ("deviations.sideband_orders", {"dynamics_variant"}),
@@ -57,6 +61,7 @@ EXPECTED: list[tuple[str, set[str]]] = [
     ("asperities.catalogue_levels", {"asperities"}),
     ("asperities.figure_level_fraction", {"contact_figures"}),
     ("validation.table2_realisations", {"table2"}),
+    ("validation.grade_effect_conf_level", {"grade_effect"}),
     ("sensitivity.batch_size", {"sensitivity_batch", "sobol"}),
     ("sensitivity.realisation_seed", {"sensitivity_batch", "sobol"}),
     ("sensitivity.num_resamples", {"sobol"}),
@@ -96,7 +101,7 @@ EXPECTED: list[tuple[str, set[str]]] = [
     ("operating_points.*.speed_rpm", {"dynamics", "dynamics_variant"}),
     ("dynamics.figure_operating_point", set()),  # an input of dynamics_figures, not a param
     ("dynamics.figure_mesh_periods", {"dynamics_figures"}),
-    ("dynamics.harmonics", {"dynamics", "dynamics_figures", "dynamics_variant"} | CHAIN),
+    ("dynamics.harmonics", {"dynamics", "dynamics_figures", "dynamics_variant", "grade_effect"} | CHAIN),
     ("dynamics.*", {"dynamics", "dynamics_variant"} | CHAIN),
     ("maps.recommendation.*", {"maps"}),
     ("maps.surface.*", {"map_part", "maps", "sensitivity_batch"}),

@@ -76,7 +76,13 @@ class BemCurve:
     real_area : ndarray
         Real contact area (nodes carrying pressure times the cell area), m^2.
     stiffness : ndarray
-        Normal contact stiffness dP/d(approach) by a centred difference, N/m.
+        Normal contact stiffness dP/d(approach) of the rigid flat by a centred difference,
+        N/m: the roughness layer and the elastic sinking of the patch as a whole.
+    interfacial_stiffness : ndarray
+        -dP/d(mean gap) by the same difference, N/m: the roughness layer alone, the
+        stiffness the asperity models describe (the mean gap excludes the patch's sinking).
+    mean_gap : ndarray
+        Mean over the patch of the gap between the flat and the deformed surface at d, m.
     plastic_area : ndarray
         Area of the nodes at the hardness cap, m^2 (zeros when elastic).
     iterations : ndarray
@@ -89,6 +95,8 @@ class BemCurve:
     load: np.ndarray
     real_area: np.ndarray
     stiffness: np.ndarray
+    interfacial_stiffness: np.ndarray
+    mean_gap: np.ndarray
     plastic_area: np.ndarray
     iterations: np.ndarray
     stiffness_step: np.ndarray
@@ -143,7 +151,13 @@ def bem_contact_curve(heights: np.ndarray, spacing: float, effective_modulus: fl
     -----
     The stiffness is a centred difference on the solved load, K = (P(d - h) - P(d + h))/(2 h)
     with h = ``stiffness_step`` x approach, so its relative truncation error is O(s^2)
-    (1e-4 at s = 0.01 for a power law). All solves (three per level) run in order of
+    (1e-4 at s = 0.01 for a power law). On a finite patch the flat's approach includes the
+    elastic sinking of the patch as a whole (of order P / (E* L)), which caps K near E* L;
+    the interfacial stiffness K_int = (P(d - h) - P(d + h)) / (gbar(d + h) - gbar(d - h))
+    differentiates against the mean gap gbar = d + mean(u) instead (u the surface
+    displacement, mean z = 0; the gap is u - (z - d), zero in contact), which removes the
+    mean sinking: what a periodic solver reports as the interfacial stiffness (reference
+    sheet "grade deviations and rough mesh", Section 5). All solves (three per level) run in order of
     increasing penetration, each warm-started from the previous displacement field, so
     the plastic history follows one monotone loading path. The Polonsky-Keer constrained
     conjugate gradient solver of ContactMechanics is used in both cases; with a hardness
@@ -188,6 +202,7 @@ def bem_contact_curve(heights: np.ndarray, spacing: float, effective_modulus: fl
               for i in range(flats.size) for role, sign in ((0, 1.0), (1, 0.0), (2, -1.0))]
     points.sort(key=lambda item: -item[0])  # increasing penetration: one monotone loading path
     loads = np.empty((flats.size, 3))
+    gaps = np.empty((flats.size, 3))
     area = np.zeros(flats.size)
     plastic = np.zeros(flats.size)
     iterations = np.zeros(flats.size, dtype=np.int64)
@@ -210,12 +225,16 @@ def bem_contact_curve(heights: np.ndarray, spacing: float, effective_modulus: fl
         displacement = result.x
         force = np.asarray(result.jac)
         loads[level, role] = float(force.sum())
+        # the displacement grid is padded (2N x 2N); the patch is its first N x N block
+        gaps[level, role] = flat + float(np.asarray(displacement)[:shape[0], :shape[1]].mean()) - float(z.mean())
         if role == 1:
             area[level] = np.count_nonzero(force > 0) * cell
             if hardness is not None and getattr(result, "plastic", None) is not None:
                 plastic[level] = np.count_nonzero(result.plastic) * cell
             iterations[level] = int(result.nit)
     stiffness = (loads[:, 2] - loads[:, 0]) / (2.0 * step)
+    interfacial = (loads[:, 2] - loads[:, 0]) / (gaps[:, 0] - gaps[:, 2])
     return BemCurve(flat_height=flats.copy(), load=loads[:, 1].copy(), real_area=area,
-                    stiffness=stiffness, plastic_area=plastic, iterations=iterations,
+                    stiffness=stiffness, interfacial_stiffness=interfacial,
+                    mean_gap=gaps[:, 1].copy(), plastic_area=plastic, iterations=iterations,
                     stiffness_step=step.copy())

@@ -36,6 +36,7 @@ Conventions (the sheet's, with one sign made explicit):
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -55,9 +56,9 @@ __all__ = [
     "shaft_order_amplitudes",
 ]
 
-# bisection halvings of the load-sharing bracket: from a bracket of at most ~1e-3 m, 64
-# halvings reach 5e-23 m, below the spacing of doubles near 1e-5 m (about 1.7e-21 m)
-_BISECTIONS = 64
+# evaluations of the load sharing at most: regula falsi ends in a few on a piecewise-linear
+# total; 100 bisections from a bracket of ~1e-3 m would reach the spacing of doubles
+_MAX_ITERATIONS = 100
 
 
 @dataclass(frozen=True)
@@ -239,10 +240,11 @@ def loaded_transmission_error(system: GearSystem, separation: PairSeparation, *,
 
     Notes
     -----
-    The total force sum_j F_j(s_j, delta - e_j) is continuous and non-decreasing in delta
-    (each pair's curve is, and is 0 below its separation), so delta is found by bisection
-    of [min_j e_j, max_j e_j + d_max] to the spacing of doubles: with all e = 0 it equals the
-    exact solve of :func:`roughgear.dynamics.statics.quasi_static_mesh` to rounding.
+    The total force sum_j F_j(s_j, delta - e_j) is continuous, piecewise linear and
+    non-decreasing in delta (each pair's curve is, and is 0 below its separation), so delta
+    is bracketed by [min_j e_j, max_j e_j + d_max] and found by regula falsi
+    (:func:`_solve_non_decreasing`) to rounding: with all e = 0 it equals the exact solve of
+    :func:`roughgear.dynamics.statics.quasi_static_mesh` to 1e-12.
     """
     g = system.geometry
     if (separation.teeth_driving, separation.teeth_driven) != (g.driving.teeth, g.driven.teeth):
@@ -275,17 +277,51 @@ def loaded_transmission_error(system: GearSystem, separation: PairSeparation, *,
             f"contact of mesh period {c} carry {capacity[c, k]:.6g} N < the mesh force "
             f"{f_total:.6g} N (u = {u[k]:.6g} m); allowed: a table reaching a larger deflection"
         )
-    for _ in range(_BISECTIONS):
-        mid = 0.5 * (lo + hi)
-        below = total(mid) < f_total
-        lo = np.where(below, mid, lo)
-        hi = np.where(below, hi, mid)
-    delta = hi
+    delta = _solve_non_decreasing(total, f_total, lo, hi)
     forces = _pair_forces(cols, table.deflection, delta[..., None] - e) * in_contact[None]
     return LoadedTransmissionError(
         mesh_position=u, transmission_error=delta, pair_force=forces,
         pairs_loaded=np.sum(forces > 0.0, axis=2).astype(np.int64), mesh_force=float(f_total),
     )
+
+
+def _solve_non_decreasing(total: Any, target: float, lo: NDArray[np.float64],
+                          hi: NDArray[np.float64]) -> NDArray[np.float64]:
+    """x in [lo, hi] with total(x) = target, elementwise, for a continuous non-decreasing total.
+
+    Illinois-modified regula falsi: the secant of the bracket, with the residual of an end
+    that stays twice running halved (superlinear at the kinks), and a bisection step where
+    the secant falls outside the bracket. On a linear piece the secant lands on the root,
+    so a piecewise-linear total takes a few evaluations where bisection takes 60. An
+    element stops when its force residual is within 1e-13 of the target (a relative
+    deflection error of the same order) or its bracket is four doubles wide (then the upper
+    end, where total >= target, is returned).
+    """
+    tolerance = 1e-13 * abs(target)
+    f_lo = total(lo) - target
+    f_hi = total(hi) - target
+    result = hi.copy()
+    moved = np.zeros(lo.shape, dtype=np.int8)  # -1: lo moved last, +1: hi moved last
+    active = (np.abs(f_hi) > tolerance) & (hi - lo > 4.0 * np.spacing(hi))
+    for _ in range(_MAX_ITERATIONS):
+        if not active.any():
+            break
+        width = hi - lo
+        x = lo - f_lo * width / (f_hi - f_lo)
+        x = np.where((x > lo) & (x < hi), x, lo + 0.5 * width)
+        fx = total(x) - target
+        done = active & (np.abs(fx) <= tolerance)
+        result = np.where(done, x, result)
+        below = active & ~done & (fx < 0.0)
+        above = active & ~done & ~(fx < 0.0)
+        f_hi = np.where(below & (moved == -1), 0.5 * f_hi, f_hi)
+        f_lo = np.where(above & (moved == 1), 0.5 * f_lo, f_lo)
+        lo, f_lo = np.where(below, x, lo), np.where(below, fx, f_lo)
+        hi, f_hi = np.where(above, x, hi), np.where(above, fx, f_hi)
+        moved = np.where(below, -1, np.where(above, 1, moved)).astype(np.int8)
+        result = np.where(below | above, hi, result)
+        active &= ~done & (hi - lo > 4.0 * np.spacing(hi))
+    return result
 
 
 def shaft_order_amplitudes(signal: ArrayLike, samples_per_period: int, teeth: int,

@@ -64,9 +64,11 @@ def bem_job(surface_ds: xr.Dataset, contact_ds: xr.Dataset, *, levels: int | Non
     -------
     xarray.Dataset
         Dimension ``level`` (the contact stage's level indices); variables ``load`` (N),
-        ``stiffness`` (N m-1), ``real_area`` and ``plastic_area`` (m2), all scaled to the
-        nominal area like the contact stage (parallel springs), ``approach`` and
-        ``flat_height`` (m), ``stiffness_step`` (m) and ``iterations``.
+        ``stiffness_interfacial`` (N m-1, -dP/d(mean gap): the roughness layer, compared
+        with the models), ``stiffness`` (N m-1, dP/d(approach) of the flat: with the
+        patch's elastic sinking), ``real_area`` and ``plastic_area`` (m2), all scaled to
+        the nominal area like the contact stage (parallel springs), ``mean_gap``,
+        ``approach`` and ``flat_height`` (m), ``stiffness_step`` (m) and ``iterations``.
     """
     where = f"BEM {contact_ds.attrs.get('surface', '')} seed {contact_ds.attrs.get('seed', '')}"
     height = surface_ds["height"].values
@@ -93,6 +95,8 @@ def bem_job(surface_ds: xr.Dataset, contact_ds: xr.Dataset, *, levels: int | Non
     ds = describe(xr.Dataset({
         "load": ("level", curve.load * scale),
         "stiffness": ("level", curve.stiffness * scale),
+        "stiffness_interfacial": ("level", curve.interfacial_stiffness * scale),
+        "mean_gap": ("level", curve.mean_gap),
         "real_area": ("level", curve.real_area * scale),
         "plastic_area": ("level", curve.plastic_area * scale),
         "approach": ("level", approach),
@@ -120,7 +124,7 @@ def bem_job(surface_ds: xr.Dataset, contact_ds: xr.Dataset, *, levels: int | Non
 
 
 def bem_comparison_table(pairs: Sequence[tuple[xr.Dataset, xr.Dataset]]) -> pd.DataFrame:
-    """Relative difference of each model's K(P) from the BEM's, per load decade.
+    """Relative difference of each model's K(P) from the BEM's, per load decade and reference.
 
     Parameters
     ----------
@@ -130,8 +134,11 @@ def bem_comparison_table(pairs: Sequence[tuple[xr.Dataset, xr.Dataset]]) -> pd.D
     Returns
     -------
     pandas.DataFrame
-        One row per surface, seed, model and load decade [10^k, 10^(k+1)) N that holds BEM
-        points: ``surface, seed, model, load_low_N, load_high_N, n_points,
+        One row per surface, seed, BEM reference (``bem_stiffness``: ``interfacial``, the
+        -dP/d(mean gap) the asperity models describe, or ``total``, the flat's
+        dP/d(approach) with the patch's elastic sinking), model and load decade
+        [10^k, 10^(k+1)) N that holds BEM points: ``surface, seed, bem_stiffness, model,
+        load_low_N, load_high_N, n_points,
         n_zero_bem_stiffness`` (BEM levels of the decade left out because K_BEM = 0),
         ``mean_relative_difference`` (mean of (K_model - K_BEM)/K_BEM, signed),
         ``mean_abs_relative_difference``, ``max_abs_relative_difference``.
@@ -147,29 +154,31 @@ def bem_comparison_table(pairs: Sequence[tuple[xr.Dataset, xr.Dataset]]) -> pd.D
     """
     rows = []
     for bem, contact in pairs:
-        load = bem["load"].values
-        k_bem = bem["stiffness"].values
-        ok = (load > 0) & (k_bem > 0)
-        decade = np.floor(np.log10(np.where(ok, load, 1.0))).astype(np.int64)
-        for model in MODELS:
-            k_model = interpolate_loglog(contact["load"].sel(model=model).values,
-                                         contact["stiffness"].sel(model=model).values, load)
-            difference = np.full(load.shape, np.nan)
-            difference[ok] = (k_model[ok] - k_bem[ok]) / k_bem[ok]
-            valid = np.isfinite(difference)
-            # levels with load but zero BEM stiffness (fully plastic contact), per decade
-            flat = (load > 0) & (k_bem <= 0)
-            flat_decade = np.floor(np.log10(np.where(flat, load, 1.0))).astype(np.int64)
-            for k in np.unique(decade[valid]):
-                chosen = difference[valid & (decade == k)]
-                zero_stiffness = int(np.count_nonzero(flat & (flat_decade == k)))
-                rows.append(dict(surface=bem.attrs["surface"], seed=int(bem.attrs["seed"]),
-                                 model=model, load_low_N=10.0**k, load_high_N=10.0 ** (k + 1),
-                                 n_points=int(chosen.size), n_zero_bem_stiffness=zero_stiffness,
-                                 mean_relative_difference=float(chosen.mean()),
-                                 mean_abs_relative_difference=float(np.abs(chosen).mean()),
-                                 max_abs_relative_difference=float(np.abs(chosen).max())))
-    columns = ["surface", "seed", "model", "load_low_N", "load_high_N", "n_points",
+        for reference, name in (("interfacial", "stiffness_interfacial"), ("total", "stiffness")):
+            load = bem["load"].values
+            k_bem = bem[name].values
+            ok = (load > 0) & (k_bem > 0)
+            decade = np.floor(np.log10(np.where(ok, load, 1.0))).astype(np.int64)
+            for model in MODELS:
+                k_model = interpolate_loglog(contact["load"].sel(model=model).values,
+                                             contact["stiffness"].sel(model=model).values, load)
+                difference = np.full(load.shape, np.nan)
+                difference[ok] = (k_model[ok] - k_bem[ok]) / k_bem[ok]
+                valid = np.isfinite(difference)
+                # levels with load but zero BEM stiffness (fully plastic contact), per decade
+                flat = (load > 0) & (k_bem <= 0)
+                flat_decade = np.floor(np.log10(np.where(flat, load, 1.0))).astype(np.int64)
+                for k in np.unique(decade[valid]):
+                    chosen = difference[valid & (decade == k)]
+                    zero_stiffness = int(np.count_nonzero(flat & (flat_decade == k)))
+                    rows.append(dict(surface=bem.attrs["surface"], seed=int(bem.attrs["seed"]),
+                                     bem_stiffness=reference, model=model, load_low_N=10.0**k,
+                                     load_high_N=10.0 ** (k + 1),
+                                     n_points=int(chosen.size), n_zero_bem_stiffness=zero_stiffness,
+                                     mean_relative_difference=float(chosen.mean()),
+                                     mean_abs_relative_difference=float(np.abs(chosen).mean()),
+                                     max_abs_relative_difference=float(np.abs(chosen).max())))
+    columns = ["surface", "seed", "bem_stiffness", "model", "load_low_N", "load_high_N", "n_points",
                "n_zero_bem_stiffness", "mean_relative_difference",
                "mean_abs_relative_difference", "max_abs_relative_difference"]
     return pd.DataFrame(rows, columns=columns)

@@ -108,6 +108,31 @@ def test_wm_surface_load_is_monotone_and_stiffness_positive(wm_bem):
         assert "units" in var.attrs and "long_name" in var.attrs
 
 
+def test_the_interfacial_stiffness_leaves_out_the_sinking_of_the_patch(wm_bem):
+    """The flat's approach = the layer's compression + the mean sinking of the finite patch:
+    against the mean gap the stiffness is the layer's alone, never below the total, and the
+    total is the two compliances in series (reference sheet "grade deviations" 5)."""
+    from roughgear.stages.bem import bem_job
+
+    surface, contact, _ = wm_bem
+    elastic = bem_job(surface, contact, levels=6, plasticity=False, tolerance=1e-8)
+    k_int, k_tot = elastic["stiffness_interfacial"].values, elastic["stiffness"].values
+    assert np.all(k_int >= k_tot * (1 - 1e-6))
+    # the mean gap closes as the flat descends, by less than the flat moves (the patch sinks)
+    gap, flat = elastic["mean_gap"].values, elastic["flat_height"].values
+    assert np.all(np.diff(gap) < 0) and np.all(-np.diff(gap) < -np.diff(flat))
+    # the sinking's share grows with the load: near zero at first touch, large at the end
+    share = 1.0 - k_tot / k_int
+    assert share[0] < 0.1 and share[-1] > 2 * share[0] and share[-1] > 0.2
+    # the sinking compliance of the patch, 1/K_tot - 1/K_int, is of order 1/(E* L) (patch of
+    # side L, scaled to the nominal area like the loads)
+    side = surface["x"].values[-1] - surface["x"].values[0]
+    e_star = float(contact.attrs["effective_modulus"])
+    scale = float(contact.attrs["nominal_area"]) / float(contact.attrs["patch_area"])
+    sinking = (1.0 / k_tot[-1] - 1.0 / k_int[-1]) * scale
+    assert 0.2 < sinking * e_star * side < 5.0
+
+
 def test_wm_bem_is_deterministic(wm_bem):
     from roughgear.stages.bem import bem_job
 
@@ -121,13 +146,18 @@ def test_comparison_table_bins_the_relative_difference_by_load_decade():
 
     load = np.geomspace(0.2, 50.0, 40)
     k_bem = 1e6 * load ** (2 / 3)
-    bem = xr.Dataset({"load": ("level", load[::4]), "stiffness": ("level", k_bem[::4])},
+    bem = xr.Dataset({"load": ("level", load[::4]), "stiffness": ("level", 0.5 * k_bem[::4]),
+                      "stiffness_interfacial": ("level", k_bem[::4])},
                      attrs={"surface": "s", "seed": 0})
     contact = xr.Dataset(
         {"load": (("model", "level"), np.stack([load, load])),
          "stiffness": (("model", "level"), np.stack([2.0 * k_bem, np.where(load < 1.0, np.nan, 0.5 * k_bem)]))},
         coords={"model": ["proposed", "traditional"]})
-    table = bem_comparison_table([(bem, contact)])
+    both = bem_comparison_table([(bem, contact)])
+    assert set(both["bem_stiffness"]) == {"interfacial", "total"}
+    total = both[(both["bem_stiffness"] == "total") & (both["model"] == "proposed")]
+    np.testing.assert_allclose(total["mean_relative_difference"], 3.0, rtol=1e-9)  # 2 k / (k / 2) - 1
+    table = both[both["bem_stiffness"] == "interfacial"]
     proposed = table[table["model"] == "proposed"]
     assert list(proposed["load_low_N"]) == [0.1, 1.0, 10.0]
     np.testing.assert_allclose(proposed["mean_relative_difference"], 1.0, rtol=1e-9)

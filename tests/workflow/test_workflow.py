@@ -125,6 +125,9 @@ def test_changing_one_grade_reruns_only_that_grade(completed_run, tmp_path):
     expected |= {f"results/figures/fig{n}_{name}.png" for n, name in
                  ((15, "acceleration"), (16, "rms_load"), (17, "rms_speed"), (18, "spectra_speed"),
                   (19, "spectra_load"))}
+    # the grade effect reads the paper's summary (grade 6 is not in the test profile's variants)
+    expected |= {"results/validation/grade_effect.csv", "results/validation/grade_change.csv",
+                 "results/figures/grade_effect.png"}
     from roughgear.contact.bem import bem_available
 
     if bem_available():  # the BEM cross-check solves grade 6 seed 0 and gathers it
@@ -199,7 +202,7 @@ def test_changing_one_operating_point_reruns_only_what_depends_on_it(completed_r
     # the dynamics (all points of a realisation run in one job), the quasi-static tables
     # (they list the torques), and the gathers and figures that read them
     allowed_prefixes = ("results/dynamics/", "results/mesh/grade", "results/figures/", "results/roughgear.sqlite",
-                        "results/variants/")
+                        "results/variants/", "results/validation/grade_")
     assert all(path.startswith(allowed_prefixes) for path in planned), sorted(planned)
     assert all("quasi_static" in path for path in planned if path.startswith("results/mesh/"))
     # and the same in the model variants' trees: their dynamics and quasi-static tables only

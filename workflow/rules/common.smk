@@ -252,5 +252,14 @@ def all_targets():
         + ["results/validation/table2.csv", "results/validation/contact_specimens.csv"]
         + list(FIGURES.values())
         + [path for variant in VARIANTS for path in variant_targets(variant)]
+        + (
+            [
+                "results/validation/grade_effect.csv",
+                "results/validation/grade_change.csv",
+                "results/figures/grade_effect.png",
+            ]
+            if VARIANTS and len(slices.grade_effect_parameters(CFG)["grades"]) >= 2
+            else []
+        )
         + EXTRA_TARGETS
     )

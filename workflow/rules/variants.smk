@@ -161,3 +161,62 @@ rule dynamics_summary_variant:
         runtime=5,
     script:
         "../scripts/dynamics_summary_variant.py"
+
+
+rule grade_effect:
+    input:
+        paper="results/dynamics/summary.nc",
+        variants=expand(
+            "results/variants/{variant}/dynamics/summary.nc", variant=VARIANTS
+        ),
+        code=script_code("grade_effect"),
+    output:
+        effect=report(
+            "results/validation/grade_effect.csv",
+            caption="../report/grade_effect.rst",
+            category="Grade effect",
+        ),
+        change=report(
+            "results/validation/grade_change.csv",
+            caption="../report/grade_change.rst",
+            category="Grade effect",
+        ),
+    log:
+        "logs/validation/grade_effect.log",
+    benchmark:
+        "benchmarks/jobs/validation/grade_effect.tsv"
+    conda:
+        "../envs/roughgear.yaml"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    params:
+        **rule_params("grade_effect"),
+    script:
+        "../scripts/grade_effect.py"
+
+
+rule grade_effect_figure:
+    input:
+        effect="results/validation/grade_effect.csv",
+        change="results/validation/grade_change.csv",
+        code=script_code("grade_effect_figure"),
+    output:
+        report(
+            "results/figures/grade_effect.png",
+            caption="../report/grade_effect_figure.rst",
+            category="Grade effect",
+        ),
+    log:
+        "logs/figures/grade_effect.log",
+    benchmark:
+        "benchmarks/jobs/figures/grade_effect.tsv"
+    conda:
+        "../envs/roughgear.yaml"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/grade_effect_figure.py"

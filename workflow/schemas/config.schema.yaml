@@ -287,6 +287,12 @@ properties:
         maximum: 10000
         default: 100
         description: "realisations per surface for the Table 2 Ra check, 2 to 10000"
+      grade_effect_conf_level:
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        default: 0.95
+        description: "confidence level of the intervals over seeds in the grade-effect tables (Student t), 0 to 1"
       measured_vibration:
         type: [object, "null"]
         default: {}
