@@ -209,21 +209,37 @@ def acceleration_figure(runs: Mapping[str, xr.Dataset], mesh_periods: int, path:
     _save(fig, path)
 
 
-def rms_figure(summary: xr.Dataset, points: Sequence[str], along: str, path: str | Path) -> None:
-    """Paper Figs. 16-17 analogue: RMS acceleration against load or speed, mean and spread over seeds."""
-    fig, ax = plt.subplots(figsize=(6, 4.2))
+_VARIANT_STYLES = ("--", ":", "-.")
+
+
+def rms_figure(summary: xr.Dataset, points: Sequence[str], along: str, path: str | Path,
+               variants: Mapping[str, xr.Dataset] | None = None) -> None:
+    """Paper Figs. 16-17 analogue: RMS acceleration against load or speed, mean and spread over seeds.
+
+    The paper's model as solid lines, one colour per grade; each model variant of
+    ``variants`` (name -> its dynamics summary) in the same colours with its own line style.
+    """
+    fig, ax = plt.subplots(figsize=(6.4, 4.6))
     x = summary[along].sel(operating_point=list(points)).values
+    colours = {}
     for name in summary["surface"].values:
         values = summary["rms_acceleration"].sel(surface=name, operating_point=list(points))
         mean, sd = values.mean("seed").values, values.std("seed").values
-        ax.errorbar(x, mean, yerr=sd, marker="o", capsize=3, label=str(name))
+        line = ax.errorbar(x, mean, yerr=sd, marker="o", capsize=3, label=f"{name} (paper)")
+        colours[str(name)] = line[0].get_color()
+    for style, (variant, other) in zip(_VARIANT_STYLES, (variants or {}).items()):
+        for name in other["surface"].values:
+            values = other["rms_acceleration"].sel(surface=name, operating_point=list(points))
+            mean, sd = values.mean("seed").values, values.std("seed").values
+            ax.errorbar(x, mean, yerr=sd, marker="s", markersize=4, capsize=2, linestyle=style,
+                        color=colours.get(str(name)), label=f"{name} ({variant})")
     ax.set_xlabel("input torque (N m)" if along == "torque" else "input speed (rpm)")
     ax.set_ylabel("RMS vertical acceleration of the driving gear (m/s$^2$)")
     fixed = "speed" if along == "torque" else "torque"
     value = float(summary[fixed].sel(operating_point=points[0])) if len(points) else float("nan")
     ax.set_title(f"at {fixed} {value:g} {'rpm' if fixed == 'speed' else 'N m'} (bars: SD over seeds)")
     ax.grid(True, alpha=0.3)
-    ax.legend()
+    ax.legend(fontsize=7, ncol=2 if variants else 1)
     _save(fig, path)
 
 

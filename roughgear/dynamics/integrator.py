@@ -442,6 +442,17 @@ def _search(grid, x):
     return lo, (x - grid[lo]) / (grid[lo + 1] - grid[lo])
 
 
+@numba.njit(inline="always", **_JIT)
+def _force_and_tangent(tforce, ttan, ip, ap, jd, bd, bt):
+    """Bilinear pair force and tangent of the tables at cell (ip, ap) x (jd, bd) (tangent
+    fraction bt, held at 1 above the table); output evaluation only (off the hot path)."""
+    f0 = tforce[ip, jd] + bd * (tforce[ip, jd + 1] - tforce[ip, jd])
+    f1 = tforce[ip + 1, jd] + bd * (tforce[ip + 1, jd + 1] - tforce[ip + 1, jd])
+    g0 = ttan[ip, jd] + bt * (ttan[ip, jd + 1] - ttan[ip, jd])
+    g1 = ttan[ip + 1, jd] + bt * (ttan[ip + 1, jd + 1] - ttan[ip + 1, jd])
+    return f0 + ap * (f1 - f0), g0 + ap * (g1 - g0)
+
+
 @numba.njit(**_JIT)
 def _secant_sum(u, n_pairs, fprev, model, lookup):
     """Sum over the pairs in contact of k_sec(s_j(u), F_j) (update coupling; off the hot path)."""
@@ -871,12 +882,9 @@ def _evaluate_separated(samples, model, lookup, out):
                 else:
                     ip, ap = _search(tpos, sj)
                 ap = min(max(ap, 0.0), 1.0)
-                f0 = tforce[ip, jd] + bd * (tforce[ip, jd + 1] - tforce[ip, jd])
-                f1 = tforce[ip + 1, jd] + bd * (tforce[ip + 1, jd + 1] - tforce[ip + 1, jd])
-                f_el += f0 + ap * (f1 - f0)
-                g0 = ttan[ip, jd] + bt * (ttan[ip, jd + 1] - ttan[ip, jd])
-                g1 = ttan[ip + 1, jd] + bt * (ttan[ip + 1, jd + 1] - ttan[ip + 1, jd])
-                ktan += g0 + ap * (g1 - g0)
+                fj, kj = _force_and_tangent(tforce, ttan, ip, ap, jd, bd, bt)
+                f_el += fj
+                ktan += kj
         gap = lam - e_min
         f = dynamic_mesh_force(f_el, gap, lamd, model.mesh_damping)
         acc = _accelerations(x, v, f, minv, kb, cb, b, load)
@@ -936,12 +944,9 @@ def _evaluate(samples, model, lookup, out):
                 else:
                     ip, ap = _search(tpos, sj)
                 ap = min(max(ap, 0.0), 1.0)
-                f0 = tforce[ip, jd] + bd * (tforce[ip, jd + 1] - tforce[ip, jd])
-                f1 = tforce[ip + 1, jd] + bd * (tforce[ip + 1, jd + 1] - tforce[ip + 1, jd])
-                f_el += f0 + ap * (f1 - f0)
-                g0 = ttan[ip, jd] + bt * (ttan[ip, jd + 1] - ttan[ip, jd])
-                g1 = ttan[ip + 1, jd] + bt * (ttan[ip + 1, jd + 1] - ttan[ip + 1, jd])
-                ktan += g0 + ap * (g1 - g0)
+                fj, kj = _force_and_tangent(tforce, ttan, ip, ap, jd, bd, bt)
+                f_el += fj
+                ktan += kj
             if out_kupd[io] >= 0.0:
                 f_el = out_kupd[io] * lam
             ksec = f_el / lam

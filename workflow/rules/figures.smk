@@ -94,6 +94,9 @@ rule fig14:
 rule dynamics_figures:
     input:
         summary="results/dynamics/summary.nc",
+        variants=expand(
+            "results/variants/{variant}/dynamics/summary.nc", variant=VARIANTS
+        ),
         runs=lambda wc: [
             f"results/dynamics/{name}/seed0/{CFG['dynamics']['figure_operating_point']}.nc"
             for name in GRADES
