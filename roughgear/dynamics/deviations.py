@@ -46,7 +46,7 @@ from roughgear.dynamics.system import GearSystem
 from roughgear.errors import ConfigError
 from roughgear.gear.geometry import GearGeometry, hunting_period, pair_positions, tooth_identity
 from roughgear.gear.iso1328 import ToothDeviations
-from roughgear.interpolate import interp_last_axis, interp_rows
+from roughgear.interpolate import interp_rows
 
 __all__ = [
     "LoadedTransmissionError",

@@ -443,6 +443,17 @@ def _search(grid, x):
 
 
 @numba.njit(inline="always", **_JIT)
+def _grid_cell(grid, x, uniform, inverse_step):
+    """Cell index and fraction, clamped to [0, 1], of x on a grid: direct on a uniform grid,
+    searched otherwise (takes an array: off the hot path only)."""
+    if uniform:
+        i, a = _uniform_cell((x - grid[0]) * inverse_step, grid.shape[0])
+    else:
+        i, a = _search(grid, x)
+    return i, min(max(a, 0.0), 1.0)
+
+
+@numba.njit(inline="always", **_JIT)
 def _force_and_tangent(tforce, ttan, ip, ap, jd, bd, bt):
     """Bilinear pair force and tangent of the tables at cell (ip, ap) x (jd, bd) (tangent
     fraction bt, held at 1 above the table); output evaluation only (off the hot path)."""
@@ -462,18 +473,10 @@ def _secant_sum(u, n_pairs, fprev, model, lookup):
     k = 0.0
     for j in range(n_pairs):
         s = model.s_A + u + j * model.base_pitch
-        if lookup.secant_position_uniform:
-            i, a = _uniform_cell((s - spos[0]) * lookup.secant_position_inverse_step,
-                                 spos.shape[0])
-        else:
-            i, a = _search(spos, s)
-        a = min(max(a, 0.0), 1.0)
-        if lookup.secant_force_uniform:
-            jf, bf = _uniform_cell((fprev[j] - sfor[0]) * lookup.secant_force_inverse_step,
-                                   sfor.shape[0])
-        else:
-            jf, bf = _search(sfor, fprev[j])
-        bf = min(max(bf, 0.0), 1.0)
+        i, a = _grid_cell(spos, s, lookup.secant_position_uniform,
+                          lookup.secant_position_inverse_step)
+        jf, bf = _grid_cell(sfor, fprev[j], lookup.secant_force_uniform,
+                            lookup.secant_force_inverse_step)
         v0 = ssec[i, jf] + bf * (ssec[i, jf + 1] - ssec[i, jf])
         v1 = ssec[i + 1, jf] + bf * (ssec[i + 1, jf + 1] - ssec[i + 1, jf])
         k += v0 + a * (v1 - v0)
@@ -846,7 +849,6 @@ def _evaluate_separated(samples, model, lookup, out):
     epos = model.separation_position
     etab = model.separation
     minv, kb, cb, b, load = _diagonals(model)
-    n_tpos = tpos.shape[0]
     n_tdef = tdef.shape[0]
     n_hunt = etab.shape[0]
     for io in range(samples.displacement.shape[0]):
@@ -861,12 +863,7 @@ def _evaluate_separated(samples, model, lookup, out):
         n_pairs = samples.pairs_in_contact[io]
         for j in range(n_pairs):
             sj = model.s_A + u + j * model.base_pitch
-            if lookup.separation_uniform:
-                ie, ae = _uniform_cell((sj - epos[0]) * lookup.separation_inverse_step,
-                                       epos.shape[0])
-            else:
-                ie, ae = _search(epos, sj)
-            ae = min(max(ae, 0.0), 1.0)
+            ie, ae = _grid_cell(epos, sj, lookup.separation_uniform, lookup.separation_inverse_step)
             row = (samples.period[io] - j) % n_hunt
             ej = etab[row, ie] + ae * (etab[row, ie + 1] - etab[row, ie])
             e_min = min(e_min, ej)
@@ -877,11 +874,7 @@ def _evaluate_separated(samples, model, lookup, out):
                 else:
                     jd, bd = _search(tdef, dj)
                 bt = min(bd, 1.0)
-                if lookup.position_uniform:
-                    ip, ap = _uniform_cell((sj - tpos[0]) * lookup.position_inverse_step, n_tpos)
-                else:
-                    ip, ap = _search(tpos, sj)
-                ap = min(max(ap, 0.0), 1.0)
+                ip, ap = _grid_cell(tpos, sj, lookup.position_uniform, lookup.position_inverse_step)
                 fj, kj = _force_and_tangent(tforce, ttan, ip, ap, jd, bd, bt)
                 f_el += fj
                 ktan += kj
