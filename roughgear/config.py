@@ -415,14 +415,21 @@ def _check_variants(config: Mapping[str, Any], geometry: Any) -> None:
                         f"{where}.deviations = true: config.surfaces.{surface}.accuracy_grade is not "
                         "set; allowed: an ISO 1328-1 class 1 to 11 for every surface of the variant "
                         "(or list the graded ones in variants.{name}.surfaces)".replace("{name}", name))
-    if variants:
+    if any(v["deviations"] for v in variants.values()):
         dynamics = config["dynamics"]
+        if dynamics["coupling"] != "table":
+            raise ConfigError(
+                f"config.dynamics.coupling = {dynamics['coupling']!r}: the variants with deviations "
+                "need each pair's own deflection; allowed: 'table' (the update coupling has no "
+                "separations)")
         hunting = hunting_period(geometry.driving.teeth, geometry.driven.teeth)
-        if any(v["deviations"] for v in variants.values()) and dynamics["max_discard_periods"] < hunting + 2:
+        ranged = dynamics["min_discard_periods"] < dynamics["max_discard_periods"]
+        if ranged and dynamics["max_discard_periods"] < hunting + 2:
             raise ConfigError(
                 f"config.dynamics.max_discard_periods = {dynamics['max_discard_periods']!r}: the variants "
                 f"with deviations compare periods one hunting period ({hunting} mesh periods) apart; "
-                f"allowed: at least {hunting + 2}")
+                f"allowed: at least {hunting + 2}, or a fixed discard (min_discard_periods = "
+                "max_discard_periods)")
 
 
 def variant_names(config: Mapping[str, Any]) -> list[str]:

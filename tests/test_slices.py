@@ -102,6 +102,7 @@ EXPECTED: list[tuple[str, set[str]]] = [
     ("dynamics.figure_operating_point", set()),  # an input of dynamics_figures, not a param
     ("dynamics.figure_mesh_periods", {"dynamics_figures"}),
     ("dynamics.harmonics", {"dynamics", "dynamics_figures", "dynamics_variant", "grade_effect"} | CHAIN),
+    ("dynamics.coupling+no deviations", {"dynamics", "dynamics_variant", "grade_effect"} | CHAIN),
     ("dynamics.*", {"dynamics", "dynamics_variant"} | CHAIN),
     ("maps.recommendation.*", {"maps"}),
     ("maps.surface.*", {"map_part", "maps", "sensitivity_batch"}),
@@ -110,6 +111,9 @@ EXPECTED: list[tuple[str, set[str]]] = [
 
 # keys whose only valid changes are joint (cross-key rules) or need a value of their own
 JOINT = {"contact.material": ("contact.material+gear.material", {"gear.material": "cast_iron"}),
+         # the update coupling is refused beside a variant with deviations
+         "dynamics.coupling": ("dynamics.coupling+no deviations",
+                               {"variants.complete_deviations.deviations": False}),
          "gear.material": None}  # changed together with contact.material
 OWN_VALUE = {
     "mesh.slices": 10, "gear.centre_distance": 0.1402, "contact.nominal_area": 1e-6,

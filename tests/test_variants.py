@@ -222,3 +222,15 @@ def test_deviations_need_a_discard_range_that_reaches_a_hunting_period(config):
     raw["dynamics"] = dict(raw["dynamics"], max_discard_periods=1000)
     with pytest.raises(ConfigError, match=r"config.dynamics.max_discard_periods = 1000: .* allowed: at least 1192"):
         validate_config(raw)
+    # a fixed discard is taken as given, as simulate() takes it
+    raw["dynamics"]["min_discard_periods"] = 1000
+    assert validate_config(raw)["dynamics"]["max_discard_periods"] == 1000
+
+
+def test_deviations_are_refused_with_the_update_coupling_before_any_job(config):
+    raw = _with(config, d={"deviations": True})
+    raw["dynamics"] = dict(raw["dynamics"], coupling="update")
+    with pytest.raises(ConfigError, match=r"config.dynamics.coupling = 'update': .*allowed: 'table'"):
+        validate_config(raw)
+    raw["variants"]["d"]["deviations"] = False  # the variants without deviations take any coupling
+    assert validate_config(raw)["dynamics"]["coupling"] == "update"
