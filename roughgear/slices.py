@@ -245,7 +245,7 @@ def grade_effect_parameters(config: Config) -> dict[str, Any]:
     common.sort(key=lambda surface: int(config["surfaces"][surface]["accuracy_grade"]))
     splits = [[a, b] for b in names if variant_settings(config, b)["deviations"]
               for a in names if not variant_settings(config, a)["deviations"]
-              and variant_contact(config, a) == variant_contact(config, b)][:len(names)]
+              and variant_contact(config, a) == variant_contact(config, b)]
     return canonical({"grades": common, "splits": splits,
                       "harmonics": config["dynamics"]["harmonics"],
                       "conf_level": config["validation"]["grade_effect_conf_level"]})
