@@ -61,8 +61,13 @@ _SURFACE_KEYS = (
 )
 
 
-class _Yaml12FloatLoader(yaml.SafeLoader):
-    """SafeLoader that also reads ``1e-9`` and ``1.0e4`` as floats (YAML 1.2 numbers)."""
+class _Yaml12FloatLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):  # type: ignore[misc]
+    """SafeLoader that also reads ``1e-9`` and ``1.0e4`` as floats (YAML 1.2 numbers).
+
+    Built on libyaml's parser when PyYAML has it (the schema then parses in about 0.02 s
+    instead of 0.3 s at every Snakefile parse); resolution and construction are the
+    pure-Python SafeLoader's either way, so both read a file the same.
+    """
 
 
 _Yaml12FloatLoader.add_implicit_resolver(

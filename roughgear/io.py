@@ -14,14 +14,17 @@ import os
 import tempfile
 from collections.abc import Callable, Mapping
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import pandas as pd
-import xarray as xr
 
 from roughgear import __version__
 from roughgear.errors import DataError, NumericalError
+
+if TYPE_CHECKING:  # imported where used: the config check at every Snakefile parse reads
+    # data files through this module and needs neither (pandas and xarray cost about 0.6 s)
+    import pandas as pd
+    import xarray as xr
 
 __all__ = [
     "atomic_path",
@@ -129,6 +132,8 @@ def read_netcdf(path: str | Path, required: tuple[str, ...] = ()) -> xr.Dataset:
     DataError
         If the file is missing, truncated or not netCDF, or lacks a required variable.
     """
+    import xarray as xr
+
     try:
         with xr.open_dataset(path, engine="netcdf4") as handle:
             dataset = handle.load()
@@ -172,6 +177,8 @@ def read_measured_stiffness(path: str | Path) -> pd.DataFrame:
     DataError
         Naming the file, the line and the column of the first problem.
     """
+    import pandas as pd
+
     try:
         frame = pd.read_csv(path, comment="#", skipinitialspace=True)
     except FileNotFoundError as exc:

@@ -27,10 +27,14 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-import xarray as xr
 
 from roughgear.variables import describe, variable
+
+if TYPE_CHECKING:  # imported where used: the workflow reads design_sizes at every parse
+    import xarray as xr
 
 __all__ = [
     "PARAMETERS",
@@ -42,6 +46,7 @@ __all__ = [
     "sobol_design",
     "morris_design",
     "design_sizes",
+    "batch_count",
     "sobol_indices",
     "morris_indices",
     "indices_dataset",
@@ -160,6 +165,15 @@ def design_sizes(base_samples: int, trajectories: int,
     return int(base_samples) * (n_parameters + 2), int(trajectories) * (n_parameters + 1)
 
 
+def batch_count(base_samples: int, trajectories: int, batch_size: int) -> int:
+    """Batch jobs of one study: ceil((Sobol rows + Morris rows) / batch_size).
+
+    Light on imports (numpy only), since the workflow reads it at every Snakefile parse.
+    """
+    n_sobol, n_morris = design_sizes(base_samples, trajectories)
+    return -(-(n_sobol + n_morris) // int(batch_size))
+
+
 def sobol_indices(problem: Mapping[str, Any], outputs: np.ndarray, *, num_resamples: int,
                   conf_level: float, seed: int) -> dict[str, np.ndarray]:
     """First-order and total Sobol indices and their bootstrap confidence half-widths.
@@ -240,6 +254,8 @@ def indices_dataset(sobol: Mapping[str, Mapping[str, np.ndarray]],
         ``morris_sigma``, ``morris_mu_star_conf`` over (output, parameter), units 1, and
         ``morris_scale_<output>`` (0-d, the output's units).
     """
+    import xarray as xr
+
     outputs = list(sobol)
     data: dict[str, Any] = {}
     for key in ("S1", "S1_conf", "ST", "ST_conf"):

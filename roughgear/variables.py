@@ -27,8 +27,10 @@ from __future__ import annotations
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field, replace
 from types import MappingProxyType
+from typing import TYPE_CHECKING
 
-import xarray as xr
+if TYPE_CHECKING:  # the catalogue itself needs no xarray (the workflow reads it at every parse)
+    import xarray as xr
 
 __all__ = ["Variable", "OutputFile", "OUTPUT_FILES", "variable", "describe"]
 

@@ -30,7 +30,6 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import pandas as pd
 from numpy.typing import ArrayLike, NDArray
 
 from roughgear.errors import DataError
@@ -115,6 +114,8 @@ def read_measured_vibration(path: str | Path, mesh_frequency: float | None = Non
         missing or unit-less column, fewer than two rows, a non-numeric or non-finite value,
         non-increasing time, uneven sampling, a record too short or sampled too slowly.
     """
+    import pandas as pd  # here: the config check runs at every Snakefile parse
+
     name = str(path)
     try:
         frame = pd.read_csv(path, comment="#", skipinitialspace=True, dtype=str, keep_default_na=False)

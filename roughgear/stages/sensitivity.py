@@ -34,10 +34,9 @@ def _problem(settings: Mapping[str, Any]) -> dict[str, Any]:
 
 
 def batch_count(settings: Mapping[str, Any]) -> int:
-    """Number of batch jobs: ceil((Sobol rows + Morris rows) / batch_size)."""
-    n_sobol, n_morris = sensitivity.design_sizes(settings["base_samples"],
-                                                 settings["morris"]["trajectories"])
-    return -(-(n_sobol + n_morris) // int(settings["batch_size"]))
+    """Number of batch jobs of the config's ``sensitivity`` section (:func:`roughgear.sensitivity.batch_count`)."""
+    return sensitivity.batch_count(settings["base_samples"], settings["morris"]["trajectories"],
+                                   settings["batch_size"])
 
 
 def samples_job(settings: Mapping[str, Any]) -> xr.Dataset:

@@ -2,9 +2,13 @@
 # D3 and G3: one job writes both SALib designs, batch jobs run the maps model on slices of
 # rows, and a gather job computes the indices and compares the ranking with the maps'
 # one-at-a-time ranking.
-from roughgear.stages.sensitivity import batch_count
+from roughgear.sensitivity import batch_count
 
-SENSITIVITY_BATCHES = batch_count(CFG["sensitivity"])
+SENSITIVITY_BATCHES = batch_count(
+    CFG["sensitivity"]["base_samples"],
+    CFG["sensitivity"]["morris"]["trajectories"],
+    CFG["sensitivity"]["batch_size"],
+)
 
 
 wildcard_constraints:
