@@ -263,6 +263,9 @@ class _RunPlan(NamedTuple):
     separations: bool  # pairs have no-load separations (ModelArrays.separation is read)
     first_period: int  # mesh period of the hunting period at t = 0 (row offset)
     steady_lag: int  # periods between the two per-period RMS values compared (1, or H)
+    # > 0: the output rate is that many samples per mesh period, and sample k of a period is
+    # timed (k + 1/2) T_m / n from the period's start (none falls on a pair's entry at A)
+    samples_per_period: int
 
 
 class _Samples(NamedTuple):
@@ -502,6 +505,8 @@ def _run(y0, force_prev0, model, lookup, grid, plan, samples, record):
     t_exit = grid.exit_time
     v_mesh = grid.mesh_speed
     out_dt = plan.output_interval
+    per_period = plan.samples_per_period
+    period_dt = t_m / per_period if per_period > 0 else 0.0
     tol = plan.tolerance
     n_cand = grid.candidates
     n1 = grid.steps_first
@@ -762,9 +767,19 @@ def _run(y0, force_prev0, model, lookup, grid, plan, samples, record):
                         loss_steps += 1
                     last = (recorded == n_record - 1) and (seg == 1) and (step == n_steps - 1)
                     while io < n_out:
-                        tau_out = io * out_dt - recorded * t_m
-                        if tau_out >= tau_end and not last:
-                            break
+                        if per_period > 0:
+                            # period membership by integer arithmetic, and half a sample
+                            # off the period's start: no sample sits on the jump of the
+                            # mesh stiffness at a pair's entry, where a rounding of
+                            # io / rate - recorded T_m picked either side of it
+                            j_out = io - recorded * per_period
+                            tau_out = (j_out + 0.5) * period_dt
+                            if (j_out >= per_period or tau_out >= tau_end) and not last:
+                                break
+                        else:
+                            tau_out = io * out_dt - recorded * t_m
+                            if tau_out >= tau_end and not last:
+                                break
                         th = (tau_out - tau) / dt
                         h00 = (1.0 + 2.0 * th) * (1.0 - th) * (1.0 - th)
                         h10 = th * (1.0 - th) * (1.0 - th) * dt
@@ -1029,6 +1044,7 @@ def integrate(
     separations: bool = False,
     first_period: int = 0,
     steady_lag: int = 1,
+    samples_per_period: int = 0,
 ) -> tuple[int, int, IntegrationResult]:
     """Run the compiled RK4 integration (no checks; :func:`~roughgear.dynamics.simulate` checks).
 
@@ -1061,6 +1077,10 @@ def integrate(
     steady_lag : int, optional
         Periods between the per-period RMS values the steady-state criterion compares: 1
         for a mesh-periodic excitation, the hunting period with separations.
+    samples_per_period : int, optional
+        n > 0 when ``output_rate`` is n f_m: each mesh period's samples are then timed
+        (k + 1/2) T_m / n from its start, k = 0..n-1 (0: at i / ``output_rate`` from the
+        record's start).
 
     Returns
     -------
@@ -1083,6 +1103,7 @@ def integrate(
         separations=bool(separations),
         first_period=int(first_period),
         steady_lag=int(steady_lag),
+        samples_per_period=int(samples_per_period),
     )
     samples = _Samples(
         displacement=np.empty((n_output, 6)),

@@ -219,7 +219,11 @@ def model_arrays(system: GearSystem, mesh_damping: float,
         spos, sfor, ssec = sf.position, sf.force, sf.secant_stiffness
     else:  # dummy, never read by the table coupling
         spos, sfor, ssec = np.array([0.0, 1.0]), np.array([1.0, 2.0]), np.ones((2, 2))
-    c = np.ascontiguousarray
+    def c(array: ArrayLike) -> NDArray[np.float64]:
+        # float64, C-contiguous and writeable: a read-only array (one read from netCDF, say)
+        # is another numba type, and would compile the kernel again in every fresh checkout
+        return np.require(array, dtype=np.float64, requirements=("C", "W"))
+
     return _integ.ModelArrays(
         inverse_mass=1.0 / system.mass_vector,
         bearing_stiffness=system.bearing_stiffness_vector,
@@ -369,7 +373,13 @@ def simulate(
         (fourth-order, like RK4), and the equations of motion are evaluated there: the
         accelerations, mesh force and stiffness come from the model at that instant, never
         from differencing, and a pair entry or exit between two samples appears at the
-        right instant instead of being smeared over a step.
+        right instant instead of being smeared over a step. When ``output_rate`` is a
+        whole number n of samples per mesh period, sample k of each period is taken at
+        (k + 1/2) T_m / n from its start: a sample at the start itself would sit on the
+        jump of the mesh stiffness at a pair's entry, and the last bit of the geometry
+        would pick its side (one sample in n, 1-4 % of the RMS and most of the shaft-order
+        sidebands of a record without deviations); half a sample off, each sample stands
+        for the interval around it, and the jump lies between two of them.
     12. Flank deviations (``separation``; reference sheet "grade deviations and rough
         mesh", Section 3): pair j, which entered at A in mesh period c, is compressed by
         lambda - e_c(s_j) and carries F_j(s_j, lambda - e_c) while that is positive;
@@ -428,6 +438,11 @@ def simulate(
     t_m = 1.0 / f_m
     n_exact = n_record * rate / f_m
     n_out = math.ceil(n_exact - 1e-9)
+    # whole samples per mesh period (the hunting-period records): each period's samples are
+    # timed from its start, half a sample off it, so none falls on a pair's entry (10. below)
+    per_period = round(rate / f_m)
+    if not (per_period >= 1 and abs(rate / f_m - per_period) <= 1e-9 * per_period):
+        per_period = 0
     if n_out > _MAX_OUTPUT_SAMPLES:
         raise ConfigError(
             f"mesh_periods_record={n_record} at {speed:g} rpm and output_rate={rate:g} Hz gives "
@@ -469,6 +484,7 @@ def simulate(
         min_discard=min_discard, max_discard=max_discard, record_periods=n_record,
         output_rate=rate, n_output=n_out, tolerance=tolerance,
         separations=separation is not None, steady_lag=hunting if hunting else 1,
+        samples_per_period=per_period,
     )
     if status != 0:
         raise NumericalError(
@@ -496,7 +512,7 @@ def simulate(
         )
     t0 = raw.periods_discarded * t_m
     return DynamicResult(
-        time=t0 + np.arange(n_out) / rate,
+        time=t0 + (np.arange(n_out) + (0.5 if per_period else 0.0)) / rate,
         acceleration=raw.acceleration,
         displacement=raw.displacement,
         velocity=raw.velocity,

@@ -34,6 +34,7 @@ __all__ = [
     "gear_geometry",
     "hunting_period",
     "involute",
+    "inverse_involute",
     "mesh_frequency",
     "mesh_period_angle",
     "pairs_in_contact",
@@ -60,6 +61,37 @@ def involute(angle: ArrayLike) -> NDArray[np.float64]:
     """
     a = np.asarray(angle, dtype=np.float64)
     return np.tan(a) - a
+
+
+
+def inverse_involute(value: float) -> float:
+    """The pressure angle a in (0, 1.5) rad with inv(a) = tan(a) - a = ``value``.
+
+    Newton's method from a0 = min((3 value)^(1/3), 1.5), which lies at or above the root
+    (tan a - a >= a^3 / 3, and inv(1.5) > value is checked by the caller); inv is increasing
+    and convex on (0, pi/2), so the iterates decrease monotonically to the root, and the
+    loop stops when rounding stops the decrease: the root to about one ulp. A hand-written
+    iteration rather than scipy.optimize.brentq: importing scipy.optimize costs about 1 s,
+    and every Snakefile parse (dry runs, unlocks, each cluster job) checks the gear pair.
+
+    Parameters
+    ----------
+    value : float
+        inv(a) [rad], in (inv(1e-9), inv(1.5)).
+
+    Returns
+    -------
+    float
+        a [rad].
+    """
+    angle = min(math.cbrt(3.0 * value), 1.5)
+    for _ in range(200):
+        tangent = math.tan(angle)
+        step = (tangent - angle - value) / (tangent * tangent)
+        if not step > 0.0:
+            break
+        angle -= step
+    return angle
 
 
 def _require_positive(name: str, value: float) -> None:
@@ -331,10 +363,7 @@ def _backlash_free_pressure_angle(pair: GearPair) -> float:
             "gives no backlash-free operating pressure angle in (0, 1.5) rad; allowed: a shift "
             "sum with inv(alpha_w) > 0"
         )
-    # imported here: scipy.optimize costs 0.25 s, and only jobs that build a pair need it
-    from scipy.optimize import brentq
-
-    return float(brentq(lambda a: math.tan(a) - a - target, lo, hi, xtol=1e-15, rtol=1e-15))
+    return inverse_involute(target)
 
 
 def _form_roll_length(pair: GearPair, teeth: int, shift: float) -> float:

@@ -203,6 +203,26 @@ def test_zero_deviations_give_the_dynamics_without_deviations_bit_for_bit():
     assert with_zero.contact_loss_steps == plain.contact_loss_steps
 
 
+def test_read_only_separations_reuse_the_compiled_kernel():
+    """A separation table read from netCDF is read-only; the kernel takes it as the same
+    numba type as a fresh array (no second compile in every checkout), with the same result."""
+    from roughgear.dynamics import integrator, simulate
+
+    sys_ = varying_system()
+    fresh = pair_separation(GEOMETRY, deviations(Z_P, pitch=np.linspace(0, 3e-6, Z_P)), deviations(Z_G),
+                            positions=9)
+    args = {"mesh_periods_discard": 5, "mesh_periods_record": 5}
+    first = simulate(sys_, 2000.0, separation=fresh, **args)
+    compiled = len(integrator._run.signatures)
+    position, separation = fresh.position.copy(), fresh.separation.copy()
+    position.flags.writeable = separation.flags.writeable = False
+    read_only = PairSeparation(position, separation, Z_P, Z_G)
+    assert not read_only.separation.flags.writeable
+    second = simulate(sys_, 2000.0, separation=read_only, **args)
+    assert len(integrator._run.signatures) == compiled
+    np.testing.assert_array_equal(second.acceleration, first.acceleration)
+
+
 def test_the_compiled_dynamics_with_deviations_match_an_independent_scipy_integration():
     from scipy.integrate import solve_ivp
 
@@ -297,3 +317,31 @@ def test_deviations_in_the_dynamics_are_refused_with_the_update_coupling_and_sho
     wrong = PairSeparation(np.array([other.s_A, other.s_E]), np.zeros((hunting_period(36, 34), 2)), 36, 34)
     with pytest.raises(ConfigError, match="separation is for 36/34 teeth"):
         simulate(sys_, 1000.0, separation=wrong)
+
+
+@pytest.mark.parametrize("separated", [False, True])
+def test_whole_samples_per_period_never_sample_a_pair_entry(separated):
+    """At n samples per mesh period (the hunting records) a sample at a period's start
+    would sit on the entry of a pair at A, where the mesh stiffness jumps from single to
+    double contact, and rounding would pick its side. The samples are half a sample off:
+    the last of each period is in single contact, the first of the next in double contact,
+    in every period, and the times say so."""
+    from roughgear.dynamics import simulate
+    from roughgear.gear.geometry import mesh_frequency
+
+    sys_ = varying_system()
+    n, periods = 40, 12
+    f_m = float(mesh_frequency(Z_P, 2000.0))
+    separation = pair_separation(GEOMETRY, deviations(Z_P), deviations(Z_G), positions=9) if separated else None
+    result = simulate(sys_, 2000.0, output_rate=n * f_m, mesh_periods_discard=5, mesh_periods_record=periods,
+                      separation=separation)
+    assert result.time.size == n * periods
+    phase = (result.time - result.time[0]) * f_m * n  # in samples from the first one
+    np.testing.assert_allclose(phase, np.arange(n * periods), atol=1e-6)
+    np.testing.assert_allclose((result.time[0] * f_m * n) % n, 0.5, atol=1e-6)
+    k = result.mesh_stiffness
+    first = np.arange(1, periods) * n
+    assert GEOMETRY.contact_ratio > 1.2
+    np.testing.assert_array_equal(result.pairs_in_contact[first], 2)
+    np.testing.assert_array_equal(result.pairs_in_contact[first - 1], 1)
+    assert np.all(k[first] > 1.5 * k[first - 1])

@@ -284,3 +284,23 @@ def test_undercut_message_gives_the_minimum_shift():
 def test_bad_inputs_raise(kwargs, named):
     with pytest.raises(ConfigError, match=named):
         _pair(**kwargs)
+
+
+@pytest.mark.parametrize("angle", [0.05, 0.2, math.radians(20), math.radians(25), 0.8, 1.2, 1.49])
+def test_inverse_involute_recovers_the_angle_as_well_as_scipy_s_brentq(angle):
+    """Newton from the cube-root start lands within rounding of the root: as close to the
+    angle as scipy's brentq at xtol = rtol = 1e-15 (the former solver), and inv of it
+    returns the value to a few ulp."""
+    from scipy.optimize import brentq
+
+    from roughgear.gear.geometry import inverse_involute
+
+    value = math.tan(angle) - angle
+    found = inverse_involute(value)
+    reference = brentq(lambda a: math.tan(a) - a - value, 1e-9, 1.5, xtol=1e-15, rtol=1e-15)
+    # the residual tan a - a - v carries an absolute rounding of ~1e-16 tan a, so the root
+    # is defined to ~1e-16 / tan(a)^2 only (2e-13 relative at 0.05 rad)
+    tolerance = 4e-16 * (1 + math.tan(angle)) / math.tan(angle) ** 2
+    assert abs(found - angle) <= tolerance
+    assert abs(found - angle) <= abs(reference - angle) + tolerance
+    assert math.tan(found) - found == pytest.approx(value, rel=1e-14)
