@@ -22,7 +22,8 @@ _WARM_UP: dict[str, float | str] = {}
 
 
 def warm_up_dynamics() -> float:
-    """Compile (or load from numba's cache) the integrator for both mesh couplings.
+    """Compile (or load from numba's cache) the integrator for both mesh couplings, and
+    the table coupling with flank deviations (the model variants' jobs).
 
     Runs one mesh period of a small linear-law system through the public API, so every
     kernel ``simulate`` uses gets compiled with the argument types the tests give it.
@@ -31,8 +32,9 @@ def warm_up_dynamics() -> float:
     start = time.perf_counter()
     import numpy as np
 
-    from roughgear.dynamics import GearSystem, linear_pair_force_table, secant_stiffness_table, simulate
-    from roughgear.gear.geometry import GearPair, gear_geometry
+    from roughgear.dynamics import (GearSystem, PairSeparation, linear_pair_force_table,
+                                    secant_stiffness_table, simulate)
+    from roughgear.gear.geometry import GearPair, gear_geometry, hunting_period
 
     geometry = gear_geometry(GearPair(35, 34, 4e-3, math.radians(25), 0.2565, 0.2596, 35e-3))
     positions = np.linspace(geometry.s_A, geometry.s_E, 11)
@@ -41,12 +43,13 @@ def warm_up_dynamics() -> float:
                         stiffness_force=secant_stiffness_table(table, np.geomspace(1.0, 1.2e4, 8)))
     for coupling in ("table", "update"):
         simulate(system, 1000.0, coupling=coupling, mesh_periods_discard=0, mesh_periods_record=1)
+    flat = PairSeparation(positions, np.zeros((hunting_period(35, 34), positions.size)), 35, 34)
+    simulate(system, 1000.0, separation=flat, mesh_periods_discard=0, mesh_periods_record=1)
     return time.perf_counter() - start
 
 
-@pytest.fixture(scope="session")
-def compiled_dynamics() -> bool:
-    """The integrator compiled and cached on disk; False if the warm-up failed.
+def ensure_compiled() -> bool:
+    """Warm up once per test run (:func:`warm_up_dynamics`); False if the warm-up failed.
 
     A failed warm-up (the package mid-refactor, say) is a warning, not an error: the
     tests that use the dynamics then compile on first use and report their own failures.
@@ -58,6 +61,12 @@ def compiled_dynamics() -> bool:
             _WARM_UP["error"] = f"{type(error).__name__}: {error}"
             warnings.warn(f"warm-up of the dynamics kernel failed: {_WARM_UP['error']}", stacklevel=1)
     return "seconds" in _WARM_UP
+
+
+@pytest.fixture(scope="session")
+def compiled_dynamics() -> bool:
+    """The integrator compiled and cached on disk; False if the warm-up failed."""
+    return ensure_compiled()
 
 
 @pytest.fixture(scope="session", autouse=True)

@@ -58,3 +58,4 @@ sensitivity:
 
 bem:
   levels: 6
+  surfaces: [grade6]        # one grade: the other grades' solves add 10 s of CPU and test nothing new

@@ -1,11 +1,14 @@
 """Fixtures that run the Snakemake workflow in a throw-away copy of the project."""
 
+import dataclasses
+import json
 import os
 import re
 import shutil
 import signal
 import subprocess
 import sys
+import threading
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -77,14 +80,22 @@ class KilledRun:
     database_existed: bool
 
 
-def _run_killed_then_resumed(workdir: Path) -> KilledRun:
+def _run_killed_then_resumed(workdir: Path, started: list[subprocess.Popen] | None = None) -> KilledRun:
     """Start the profile's run, SIGKILL its whole process tree once the run is well under
     way (three contact curves written), then do what the README tells a user after a
-    killed run: release Snakemake's lock and run again, to the end."""
+    killed run: release Snakemake's lock and run again, to the end. Each process started is
+    appended to ``started`` (so that an aborted test session can stop it)."""
     env = dict(os.environ, PYTHONPATH=str(workdir))
-    process = subprocess.Popen([sys.executable, "-m", "snakemake", "--cores", "2", "--configfile", "study.yaml"],
-                               cwd=workdir, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                               start_new_session=True)
+    started = [] if started is None else started
+
+    def start(*args: str, **kwargs) -> subprocess.Popen:
+        process = subprocess.Popen([sys.executable, "-m", "snakemake", *args], cwd=workdir, env=env,
+                                   start_new_session=True, **kwargs)
+        started.append(process)
+        return process
+
+    process = start("--cores", "2", "--configfile", "study.yaml",
+                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.monotonic() + 600
     try:
         while time.monotonic() < deadline and process.poll() is None:
@@ -100,17 +111,99 @@ def _run_killed_then_resumed(workdir: Path) -> KilledRun:
             os.killpg(process.pid, signal.SIGKILL)
     killed = KilledRun(contact_files=len(list((workdir / "results").glob("contact/*/seed*.nc"))),
                        database_existed=(workdir / "results/roughgear.sqlite").exists())
-    snakemake(workdir, "--unlock", "--configfile", "study.yaml")
-    snakemake(workdir, "--cores", "2", "--configfile", "study.yaml")
+    for args in (("--unlock", "--configfile", "study.yaml"), ("--cores", "2", "--configfile", "study.yaml")):
+        process = start(*args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        stdout, stderr = process.communicate(timeout=900)
+        if process.returncode != 0:
+            raise AssertionError(f"snakemake {' '.join(args)} failed:\n{stdout}\n{stderr}")
     return killed
+
+
+class _BackgroundRun:
+    """The session's killed-and-resumed run, in a thread of one test process.
+
+    Started as soon as collection ends (:func:`pytest_collection_finish`), so that the
+    unit tests run while the workflow does. Under pytest-xdist the workers share one run:
+    the first to claim it (an exclusive create of ``session-run.claim`` in the run's shared
+    temporary directory) runs it and writes ``session-run.json`` (or ``.error``) when done;
+    the others wait for that file.
+    """
+
+    def __init__(self, shared: Path, owner: bool, tmp_path_factory=None):
+        self.shared = shared
+        self.processes: list[subprocess.Popen] = []
+        self._thread: threading.Thread | None = None
+        if owner:
+            from ..conftest import ensure_compiled
+
+            ensure_compiled()  # first: the copy takes numba's on-disk cache along
+            workdir = copy_project(tmp_path_factory.mktemp("workflow"))
+            shutil.copy2(TEST_CONFIG, workdir / "study.yaml")
+            self._thread = threading.Thread(target=self._run, args=(workdir,), daemon=True,
+                                            name="session-workflow-run")
+            self._thread.start()
+
+    def _run(self, workdir: Path) -> None:
+        try:
+            killed = _run_killed_then_resumed(workdir, self.processes)
+            text = json.dumps({"workdir": str(workdir), **dataclasses.asdict(killed)})
+            (self.shared / "session-run.json.tmp").write_text(text)
+            os.replace(self.shared / "session-run.json.tmp", self.shared / "session-run.json")
+        except BaseException as error:  # noqa: BLE001 (reported to every test that waits)
+            (self.shared / "session-run.error").write_text(f"{type(error).__name__}: {error}")
+
+    def wait(self) -> tuple[Path, KilledRun]:
+        deadline = time.monotonic() + 1800
+        done, failed = self.shared / "session-run.json", self.shared / "session-run.error"
+        while not (done.exists() or failed.exists()):
+            if time.monotonic() > deadline:
+                raise AssertionError("the session's workflow run did not finish within 30 minutes")
+            time.sleep(0.2)
+        if failed.exists():
+            raise AssertionError(f"the session's workflow run failed: {failed.read_text()}")
+        result = json.loads(done.read_text())
+        return Path(result.pop("workdir")), KilledRun(**result)
+
+    def stop(self) -> None:
+        for process in self.processes:
+            if process.poll() is None:
+                os.killpg(process.pid, signal.SIGKILL)
+
+
+_BACKGROUND: dict[str, _BackgroundRun] = {}
+
+
+def _session_run_handle(tmp_path_factory) -> _BackgroundRun:
+    """This process's handle on the session's run, claiming and starting it if no one has."""
+    if "run" not in _BACKGROUND:
+        basetemp = tmp_path_factory.getbasetemp()
+        # pytest-xdist gives each worker its own basetemp inside a common one
+        shared = basetemp.parent if os.environ.get("PYTEST_XDIST_WORKER") else basetemp
+        try:
+            os.close(os.open(shared / "session-run.claim", os.O_CREAT | os.O_EXCL | os.O_WRONLY))
+            owner = True
+        except FileExistsError:
+            owner = False
+        _BACKGROUND["run"] = _BackgroundRun(shared, owner, tmp_path_factory)
+    return _BACKGROUND["run"]
+
+
+def pytest_collection_finish(session):
+    """Start the session's run when a collected test needs it (not for ``--collect-only``)."""
+    if session.config.option.collectonly:
+        return
+    if any(name in item.fixturenames for item in session.items for name in ("completed_run", "killed_run")):
+        _session_run_handle(session.config._tmp_path_factory)
+
+
+def pytest_sessionfinish(session):
+    if "run" in _BACKGROUND:
+        _BACKGROUND["run"].stop()
 
 
 @pytest.fixture(scope="session")
 def _session_run(tmp_path_factory, compiled_dynamics) -> tuple[Path, KilledRun]:
-    workdir = copy_project(tmp_path_factory.mktemp("workflow"))
-    shutil.copy2(TEST_CONFIG, workdir / "study.yaml")
-    killed = _run_killed_then_resumed(workdir)
-    return workdir, killed
+    return _session_run_handle(tmp_path_factory).wait()
 
 
 @pytest.fixture(scope="session")

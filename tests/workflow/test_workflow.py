@@ -65,7 +65,8 @@ def test_bem_cross_check_curves_comparison_and_figure(completed_run):
     pytest.importorskip("ContactMechanics")
     config = load_config(TEST_CONFIG)
     assert config["bem"]["enabled"] == "auto"  # auto with the library installed: the outputs are targets
-    for name in config["surfaces"]:  # bem.surfaces null = every grade, seed 0
+    assert config["bem"]["surfaces"] == ["grade6"]  # the profile solves one grade (seed 0)
+    for name in config["bem"]["surfaces"]:
         bem = xr.open_dataset(completed_run / f"results/contact/{name}/seed0_bem.nc")
         assert bem.sizes["level"] == config["bem"]["levels"]
         for var in bem.variables.values():
@@ -73,8 +74,9 @@ def test_bem_cross_check_curves_comparison_and_figure(completed_run):
         assert np.all(np.diff(bem["load"].values) > 0) and np.all(bem["stiffness"].values >= 0)
         assert bem["stiffness"].values[-1] > 0
         assert not (completed_run / f"results/contact/{name}/seed1_bem.nc").exists()
+    assert not (completed_run / "results/contact/grade5/seed0_bem.nc").exists()
     table = pd.read_csv(completed_run / "results/validation/bem_comparison.csv")
-    assert set(table["surface"]) == set(config["surfaces"])
+    assert set(table["surface"]) == set(config["bem"]["surfaces"])
     assert set(table["model"]) == {"proposed", "traditional"}
     assert np.all(np.isfinite(table.loc[table["model"] == "proposed", "mean_relative_difference"]))
     np.testing.assert_allclose(table["load_high_N"], 10 * table["load_low_N"], rtol=1e-9)
