@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from pathlib import Path
+from typing import Any
 
 import matplotlib
 
@@ -148,10 +149,27 @@ def grade_contact_figure(summaries: Mapping[str, xr.Dataset], path: str | Path) 
     _save(fig, path)
 
 
-def mesh_cycle_figure(quasi_static: Mapping[str, xr.Dataset], path: str | Path) -> None:
-    """Paper Fig. 14 analogue: contact and mesh stiffness over a mesh cycle per grade."""
-    fig, axes = plt.subplots(2, len(quasi_static), figsize=(5.0 * len(quasi_static), 7.0),
+def mesh_cycle_figure(quasi_static: Mapping[str, xr.Dataset], path: str | Path,
+                      variants: Mapping[str, Mapping[str, xr.Dataset]] | None = None) -> None:
+    """Paper Fig. 14 analogue: contact and mesh stiffness over a mesh cycle per grade.
+
+    Parameters
+    ----------
+    quasi_static : mapping
+        Grade -> its ``results/mesh/<grade>/quasi_static.nc`` (the paper's model).
+    path : path-like
+        PNG to write.
+    variants : mapping, optional
+        Model variant -> grade -> the variant's quasi-static tables. When given, a third
+        row draws each variant's mesh stiffness (its rough contact, dash-dot) against the
+        paper's (solid) and the smooth Hertz contact (dotted) at every torque, in the
+        columns of the grades the variant runs.
+    """
+    variants = {name: tables for name, tables in (variants or {}).items() if tables}
+    rows = 3 if variants else 2
+    fig, axes = plt.subplots(rows, len(quasi_static), figsize=(5.0 * len(quasi_static), 3.5 * rows),
                              squeeze=False, sharex=True)
+    styles = ("-.", (0, (5, 1, 1, 1, 1, 1)), (0, (3, 1)))
     for column, (name, ds) in enumerate(quasi_static.items()):
         roll = np.degrees(ds["cycle_roll_angle"].values)
         torques = ds["torque"].values
@@ -165,15 +183,37 @@ def mesh_cycle_figure(quasi_static: Mapping[str, xr.Dataset], path: str | Path) 
                     values = ds[name_var].sel(contact_model=model, torque=torque).values
                     ax.plot(roll, values, style, color=colour,
                             label=f"{model}, {torque:g} N m" if row == 0 else None)
-            ymin, ymax = ax.get_ylim()
-            ax.fill_between(roll, ymin, ymax, where=single, color="0.85", zorder=0, label=None)
-            ax.set_ylim(ymin, ymax)
+            _shade_single_contact(ax, roll, single)
             ax.set_ylabel(label)
             ax.grid(True, alpha=0.3)
+        if variants:
+            ax = axes[2, column]
+            for colour, torque in zip(colours, torques):
+                mesh = ds["mesh_stiffness_mean"]
+                ax.plot(roll, mesh.sel(contact_model="proposed", torque=torque).values, "-", color=colour,
+                        label=f"paper, {torque:g} N m")
+                ax.plot(roll, mesh.sel(contact_model="hertz", torque=torque).values, ":", color=colour,
+                        label="smooth Hertz" if torque == torques[-1] else None)
+                for style, (variant, tables) in zip(styles, variants.items()):
+                    if name in tables:
+                        other = tables[name]["mesh_stiffness_mean"].sel(contact_model="proposed", torque=torque)
+                        ax.plot(roll, other.values, linestyle=style, color=colour,
+                                label=f"{variant}" if torque == torques[-1] else None)
+            _shade_single_contact(ax, roll, single)
+            ax.set_ylabel("mesh stiffness (N/m)")
+            ax.grid(True, alpha=0.3)
+            ax.legend(fontsize=7, ncol=2)
+            axes[2, column].set_title(f"{name}: the paper's model, the variants, smooth Hertz", fontsize=9)
         axes[0, column].set_title(f"{name} (grey: single-pair zone)")
-        axes[1, column].set_xlabel("driving-gear roll angle in the mesh cycle (deg)")
+        axes[-1, column].set_xlabel("driving-gear roll angle in the mesh cycle (deg)")
     axes[0, 0].legend(fontsize=7, ncol=2)
     _save(fig, path)
+
+
+def _shade_single_contact(ax: Any, roll: np.ndarray, single: np.ndarray) -> None:
+    ymin, ymax = ax.get_ylim()
+    ax.fill_between(roll, ymin, ymax, where=single, color="0.85", zorder=0, label=None)
+    ax.set_ylim(ymin, ymax)
 
 
 def operating_point_groups(summary: xr.Dataset) -> tuple[list[str], list[str]]:

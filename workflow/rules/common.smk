@@ -25,6 +25,7 @@ try:
     CFG = workflow_config(
         config,
         configfile_given=bool(workflow.config_settings.configfiles),
+        configfiles=workflow.config_settings.configfiles,
         default_configfile=DEFAULT_CONFIGFILE,
         schema_path=Path(workflow.basedir) / "workflow/schemas/config.schema.yaml",
     )
@@ -151,6 +152,15 @@ def variant_targets(variant):
     if variant_settings(CFG, variant)["deviations"]:
         files += [f"results/deviations/{name}/seed{seed}.nc" for name, seed in pairs]
     return files
+
+
+def variant_quasi_static():
+    """The quasi-static tables of every variant with a contact of its own, per surface."""
+    return [
+        f"results/variants/{variant}/mesh/{name}/quasi_static.nc"
+        for variant in CONTACT_VARIANTS
+        for name in variant_surfaces(CFG, variant)
+    ]
 
 
 def variant_seeds_of(pattern):

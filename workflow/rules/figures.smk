@@ -68,6 +68,7 @@ rule grade_contact_figure:
 rule fig14:
     input:
         quasi_static=expand("results/mesh/{surface}/quasi_static.nc", surface=GRADES),
+        variants=variant_quasi_static(),
         code=script_code("fig14"),
     output:
         report(
