@@ -21,7 +21,7 @@ import functools
 import json
 import math
 import re
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterator, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -85,6 +85,85 @@ def _load_yaml(handle: Any) -> Any:
     return yaml.load(handle, Loader=_Yaml12FloatLoader)  # noqa: S506 (a SafeLoader subclass)
 
 
+class _ConfigFormError(ConfigError):
+    """A config file's key or plain scalar that roughgear refuses, with its line."""
+
+    def __init__(self, node: yaml.Node, message: str):
+        super().__init__(message)
+        self.line = node.start_mark.line + 1
+
+
+# Plain scalars that YAML 1.1 (PyYAML) and YAML 1.2 read differently: octal 0100 (64 vs
+# 100), binary 0b101, sexagesimal 1:30 (90 vs text), digit groups 1_000, and the booleans
+# yes/no/on/off (text in YAML 1.2). A config file must not depend on which one reads it.
+_YAML11_NUMBER = re.compile(r"""^(?:[-+]?0[0-7_]+
+                                 |[-+]?0b[01_]+
+                                 |[-+]?[0-9][0-9_]*(?::[0-5]?[0-9])+(?:\.[0-9_]*)?
+                                 |[-+]?[0-9]*_[0-9_]*(?:\.[0-9_]*)?(?:[eE][-+]?[0-9]+)?
+                                 |[-+]?[0-9][0-9_]*\.[0-9_]*_[0-9_]*(?:[eE][-+]?[0-9]+)?)$""", re.X)
+_YAML11_BOOLEAN = frozenset("yes Yes YES no No NO on On ON off Off OFF".split())
+
+
+class _ConfigLoader(_Yaml12FloatLoader):
+    """The loader of config files (:func:`read_config_file`): YAML 1.2 numbers, and one
+    refusal, with the line, for a key that is not text, a key given twice in one mapping,
+    and a plain scalar that YAML 1.1 and 1.2 read differently."""
+
+    def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict[Any, Any]:
+        seen: dict[str, int] = {}
+        for key_node, _ in node.value:
+            if key_node.tag == "tag:yaml.org,2002:merge":
+                continue
+            try:
+                key = self.construct_object(key_node, deep=True)
+            except _ConfigFormError as exc:  # on:, no: as keys
+                raise _ConfigFormError(key_node, f"key {exc}") from exc
+            if not isinstance(key, str):
+                raise _ConfigFormError(key_node, f"key {key_node.value!r} reads as "
+                                       f"{type(key).__name__} {key!r}; allowed: text keys (quote it)")
+            if key in seen:
+                raise _ConfigFormError(key_node, f"key {key!r} appears twice in one mapping (first "
+                                       f"on line {seen[key]}); allowed: each key once")
+            seen[key] = key_node.start_mark.line + 1
+        return super().construct_mapping(node, deep=deep)
+
+    def _refuse_yaml11(self, node: yaml.ScalarNode, reading: str) -> None:
+        text = node.value.lstrip("+-")
+        if text[:1] == "0" and text[1:2].isdigit() and text.replace("_", "").isdigit():
+            other, allowed = f"the integer {int(node.value.replace('_', ''), 10)}", "the digits without the leading zero"
+        elif text in _YAML11_BOOLEAN:
+            other, allowed = "text", "true or false for a boolean"
+        else:
+            other, allowed = "text", "the number without ':' or '_' (1:30 as 90, 1_000 as 1000)"
+        raise _ConfigFormError(node, f"{node.value!r} reads as {reading} in YAML 1.1 and as {other} in "
+                               f"YAML 1.2; allowed: {allowed}, or quotes for text")
+
+    def construct_yaml_int(self, node: yaml.ScalarNode) -> int:
+        value = super().construct_yaml_int(node)
+        digits = node.value.lstrip("+-")
+        same = digits.isdigit() and int(digits, 10) == abs(value)  # 05: five either way
+        if not node.style and _YAML11_NUMBER.match(node.value) and not same:
+            self._refuse_yaml11(node, f"the integer {value}")
+        return value
+
+    def construct_yaml_float(self, node: yaml.ScalarNode) -> float:
+        value = super().construct_yaml_float(node)
+        if not node.style and _YAML11_NUMBER.match(node.value):
+            self._refuse_yaml11(node, f"the number {value!r}")
+        return value
+
+    def construct_yaml_bool(self, node: yaml.ScalarNode) -> bool:
+        value = super().construct_yaml_bool(node)
+        if not node.style and node.value in _YAML11_BOOLEAN:  # plain: None (Python parser) or "" (libyaml)
+            self._refuse_yaml11(node, f"the boolean {value}")
+        return value
+
+
+_ConfigLoader.add_constructor("tag:yaml.org,2002:int", _ConfigLoader.construct_yaml_int)
+_ConfigLoader.add_constructor("tag:yaml.org,2002:float", _ConfigLoader.construct_yaml_float)
+_ConfigLoader.add_constructor("tag:yaml.org,2002:bool", _ConfigLoader.construct_yaml_bool)
+
+
 def load_schema(path: str | Path = DEFAULT_SCHEMA) -> dict[str, Any]:
     """Read the JSON schema (YAML) from ``path`` (a fresh copy; parsed once per file state)."""
     resolved = Path(path).resolve()
@@ -101,9 +180,15 @@ def _parsed_schema(path: str, mtime_ns: int, size: int) -> dict[str, Any]:
 
 
 def _key_path(parts: Iterator[Any] | list[Any]) -> str:
+    """``config.a.b[2]``; a key that is not a plain name is shown as its repr, cut to 40
+    characters, so that the message stays one readable line."""
     text = "config"
     for part in parts:
-        text += f"[{part}]" if isinstance(part, int) else f".{part}"
+        if isinstance(part, int):
+            text += f"[{part}]"
+        else:
+            shown = str(part) if re.fullmatch(r"[A-Za-z0-9_]{1,64}", str(part)) else repr(part)
+            text += "." + (shown if len(shown) <= 40 else f"{shown[:37]}...")
     return text
 
 
@@ -149,7 +234,9 @@ def _format_error(error: jsonschema.ValidationError, root: Mapping[str, Any]) ->
         missing = error.message.split("'")[1] if "'" in error.message else error.message
         return f"{_key_path(path + [missing])}: required key is missing"
     if "propertyNames" in error.schema_path:
-        return f"{_key_path(path + [error.instance])}: the name {error.instance!r} {_allowed(error)}"
+        shown = repr(error.instance) if len(str(error.instance)) <= 40 else f"{str(error.instance)[:37]!r}..."
+        return (f"{_key_path(path + [error.instance])}: the name {shown} ({len(str(error.instance))} "
+                f"characters) {_allowed(error)}")
     return f"{_key_path(path)} = {error.instance!r}: {_allowed(error)}"
 
 
@@ -542,16 +629,23 @@ def bem_enabled(config: Mapping[str, Any]) -> bool:
 def read_config_file(path: str | Path) -> dict[str, Any]:
     """Read a YAML config file without validating it.
 
+    Keys must be text and appear once per mapping, and a plain scalar that YAML 1.1 and
+    YAML 1.2 read differently (0100, 1:30, 1_000, yes/no/on/off) is refused: Snakemake's
+    reader and this one would otherwise disagree, or a typo pass as a number.
+
     Raises
     ------
     ConfigError
-        If the file is missing, not YAML, or not a mapping at its top level.
+        If the file is missing, not YAML, not a mapping at its top level, or holds such a
+        key or scalar (naming the line).
     """
     try:
         with open(path, encoding="utf-8") as handle:
-            raw = _load_yaml(handle)
+            raw = yaml.load(handle, Loader=_ConfigLoader)  # noqa: S506 (a SafeLoader subclass)
     except FileNotFoundError as exc:
         raise ConfigError(f"config file {str(path)!r} does not exist") from exc
+    except _ConfigFormError as exc:
+        raise ConfigError(f"config file {str(path)!r}, line {exc.line}: {exc}") from exc
     except yaml.YAMLError as exc:
         text = str(exc).replace("\n", " ")
         raise ConfigError(f"config file {str(path)!r} is not valid YAML: {text}") from exc
@@ -713,14 +807,18 @@ def map_surface_parameters(config: Mapping[str, Any]) -> dict[str, Any]:
 
 
 def workflow_config(config: Mapping[str, Any], *, configfile_given: bool,
-                    default_configfile: str | Path, schema_path: str | Path) -> dict[str, Any]:
+                    default_configfile: str | Path, schema_path: str | Path,
+                    configfiles: Sequence[str | Path] = ()) -> dict[str, Any]:
     """The config a workflow run uses, validated with every check made before any job.
 
     What ``workflow/rules/common.smk`` runs at the top of every ``snakemake`` call (and the
     refusal tests call): a config file given with ``--configfile`` replaces the default
     config whole, ``--config`` overrides merge into it; then the schema and cross-key
     checks (:func:`validate_config`), then the data files named in the config (measured
-    stiffness of the specimens, measured vibration records).
+    stiffness of the specimens, measured vibration records). ``configfiles`` are the
+    files given with ``--configfile``: Snakemake has read them into ``config`` with its
+    own YAML reader, and each is read again by :func:`read_config_file` for the refusals
+    that reader does not make (keys that are not text, duplicate keys, YAML 1.1 forms).
 
     Raises
     ------
@@ -732,6 +830,8 @@ def workflow_config(config: Mapping[str, Any], *, configfile_given: bool,
     from roughgear.io import read_measured_stiffness
     from roughgear.vibration import check_measured_vibration
 
+    for path in configfiles if configfile_given else ():
+        read_config_file(path)
     raw = dict(config) if configfile_given else merge_overrides(read_config_file(default_configfile),
                                                                 config)
     checked = validate_config(raw, load_schema(schema_path))

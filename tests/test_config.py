@@ -14,6 +14,7 @@ import yaml
 from roughgear.config import (
     load_config,
     merge_overrides,
+    read_config_file,
     surface_parameters,
     surface_seeds,
     validate_config,
@@ -369,6 +370,30 @@ REFUSALS = [
     Refusal("measured_vibration: wrong column names", _vibration_record("time,acceleration", None),
             "roughgear data error: measured_vibration.csv", "missing column(s)"),
 ]
+
+
+def _renamed_surface(name: str) -> Callable[[Path], dict]:
+    def build(workdir: Path) -> dict:
+        study = yaml.safe_load(TEST_CONFIG.read_text())
+        study["surfaces"][name] = study["surfaces"].pop("grade6")
+        return study
+
+    return build
+
+
+REFUSALS += [
+    # names: matched whole and limited in length (a name becomes a directory of results/)
+    Refusal("surface name ending in a newline", _renamed_surface("grade6\n"),
+            "roughgear config error: config.surfaces.'grade6\\n': the name 'grade6\\n'"),
+    Refusal("surface name of 301 characters", _renamed_surface("g" * 301),
+            "roughgear config error: config.surfaces.", "(301 characters) must match"),
+    Refusal("surface name of 65 characters", _renamed_surface("g" * 65),
+            "roughgear config error: config.surfaces.", "(65 characters) must match"),
+    Refusal("operating point name starting with a digit", lambda workdir: {
+        **yaml.safe_load(TEST_CONFIG.read_text()),
+        "operating_points": {"1st": {"torque": 100.0, "speed_rpm": 1000.0}}},
+        "roughgear config error: config.operating_points.1st: the name '1st'"),
+]
 REFUSALS_BY_ID = {case.id: case for case in REFUSALS}
 assert len(REFUSALS_BY_ID) == len(REFUSALS), "two refusal cases share an id"
 
@@ -379,3 +404,77 @@ def test_refused_study_stops_with_one_line_before_any_job(tmp_path, monkeypatch,
     line = snakefile_refusal(case.build(tmp_path), tmp_path)
     assert "\n" not in line, line
     assert case.matches(line), line
+
+
+# Config files whose text the workflow refuses before anything reads their values: keys that
+# are not text, a key twice in one mapping, and plain scalars that YAML 1.1 (PyYAML, and
+# Snakemake's reader) and YAML 1.2 read differently. Each is appended to config/test's text,
+# so the rest of the file is a valid study.
+TEXT_REFUSALS = [
+    ("duplicate top-level key", "base_seed: 8\n", "key 'base_seed' appears twice in one mapping (first on line"),
+    ("duplicate nested key", "mesh:\n  positions: 61\n  positions: 81\n",
+     "key 'positions' appears twice in one mapping"),
+    ("integer key", "operating_points:\n  5: {torque: 100.0, speed_rpm: 1000.0}\n",
+     "key '5' reads as int 5; allowed: text keys (quote it)"),
+    ("boolean key on", "operating_points:\n  on: {torque: 100.0, speed_rpm: 1000.0}\n",
+     "key 'on' reads as the boolean True in YAML 1.1 and as text in YAML 1.2"),
+    ("boolean key no", "operating_points:\n  no: {torque: 100.0, speed_rpm: 1000.0}\n",
+     "key 'no' reads as the boolean False in YAML 1.1"),
+    ("null key", "operating_points:\n  ~: {torque: 100.0, speed_rpm: 1000.0}\n", "key '~' reads as NoneType None"),
+    ("float key", "operating_points:\n  1.5: {torque: 100.0, speed_rpm: 1000.0}\n", "key '1.5' reads as float 1.5"),
+    ("octal 010", "dynamics:\n  harmonics: 010\n",
+     "'010' reads as the integer 8 in YAML 1.1 and as the integer 10 in YAML 1.2"),
+    ("octal 0100", "contact:\n  levels: 0300\n", "'0300' reads as the integer 192 in YAML 1.1 and as the integer 300"),
+    ("sexagesimal 1:30", "mesh:\n  positions: 1:30\n", "'1:30' reads as the integer 90 in YAML 1.1 and as text"),
+    ("sexagesimal float", "operating_points:\n  op1: {torque: 1:30.5, speed_rpm: 1000.0}\n",
+     "'1:30.5' reads as the number 90.5"),
+    ("digit groups 1_000", "contact:\n  levels: 1_000\n", "'1_000' reads as the integer 1000"),
+    ("digit groups in a float", "operating_points:\n  op1: {torque: 1_000.5, speed_rpm: 1000.0}\n",
+     "'1_000.5' reads as the number 1000.5"),
+    ("binary 0b101", "contact:\n  levels: 0b11111111\n", "'0b11111111' reads as the integer 255"),
+    ("boolean yes", "bem:\n  enabled: yes\n", "'yes' reads as the boolean True in YAML 1.1 and as text"),
+    ("boolean Off", "variants:\n  complete:\n    deviations: Off\n", "'Off' reads as the boolean False"),
+]
+
+
+@pytest.mark.parametrize("appended, expected", [case[1:] for case in TEXT_REFUSALS],
+                         ids=[case[0] for case in TEXT_REFUSALS])
+def test_config_text_snakemake_reads_one_way_and_yaml_1_2_another_is_refused(tmp_path, appended, expected):
+    from snakemake.common.configfile import load_configfile
+
+    path = tmp_path / "study.yaml"
+    text = TEST_CONFIG.read_text()
+    for section in ("mesh", "contact", "bem", "variants", "operating_points", "dynamics"):
+        # the appended section replaces config/test's own (so a key is duplicated only on purpose)
+        text = _without_section(text, section) if appended.startswith(f"{section}:") else text
+    path.write_text(text + appended)
+    try:
+        config = dict(load_configfile(str(path)))  # what --configfile hands the Snakefile
+    except Exception as error:  # noqa: BLE001 (Snakemake's reader refusing it first is fine too)
+        pytest.fail(f"Snakemake's reader raised {error!r}; roughgear never saw the file")
+    with pytest.raises(ConfigError) as refused:
+        workflow_config(config, configfile_given=True, default_configfile=ROOT / "config/config.yaml",
+                        schema_path=SCHEMA, configfiles=[path])
+    message = str(refused.value)
+    assert "\n" not in message and message.startswith(f"config file {str(path)!r}, line "), message
+    assert expected in message, message
+
+
+def _without_section(text: str, section: str) -> str:
+    """``text`` without the top-level block ``section:`` (up to the next top-level key)."""
+    lines, out, skipping = text.splitlines(keepends=True), [], False
+    for line in lines:
+        if line[:1].strip() and not line.startswith("#"):
+            skipping = line.startswith(f"{section}:")
+        if not skipping:
+            out.append(line)
+    return "".join(out)
+
+
+def test_the_shipped_configs_read_the_same_in_snakemake_and_in_roughgear():
+    """Every config the project ships passes the text checks and gives Snakemake's values."""
+    from snakemake.common.configfile import load_configfile
+
+    for path in [ROOT / "config/config.yaml", TEST_CONFIG]:
+        ours, theirs = read_config_file(path), dict(load_configfile(str(path)))
+        assert validate_config(ours) == validate_config(theirs)

@@ -183,6 +183,16 @@ def test_refused_study_stops_before_any_job_and_writes_nothing(tmp_path, case):
     assert case.matches(last), last
 
 
+def test_a_key_given_twice_in_the_config_file_is_refused_before_any_job(tmp_path):
+    """Snakemake's reader keeps the last of two equal keys; the workflow refuses the file."""
+    workdir = copy_project(tmp_path)
+    (workdir / "study.yaml").write_text(TEST_CONFIG.read_text() + "base_seed: 8\n")
+    result = snakemake(workdir, "--cores", "1", "--configfile", "study.yaml", check=False)
+    assert result.returncode != 0 and not (workdir / "results").exists()
+    last = result.stderr.strip().splitlines()[-1]
+    assert last.startswith("roughgear config error: config file") and "key 'base_seed' appears twice" in last, last
+
+
 def _rerun_plan(completed_run, tmp_path, change):
     """Planned outputs of `snakemake -n` after `change(workdir, study)` on a copy of a finished run."""
     workdir = copy_project(tmp_path)

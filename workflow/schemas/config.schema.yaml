@@ -181,8 +181,8 @@ properties:
     minProperties: 1
     description: "named surfaces: the precision grades, any other (D3, G3) point, or a measured topography file"
     propertyNames:
-      pattern: "^[A-Za-z][A-Za-z0-9_]*$"
-      description: "a name of letters, digits and underscores starting with a letter"
+      pattern: "^[A-Za-z][A-Za-z0-9_]{0,63}(?!\\n)$"
+      description: "a name of letters, digits and underscores starting with a letter, at most 64 characters"
     additionalProperties:
       type: object
       if: {required: [topography]}
@@ -194,7 +194,7 @@ properties:
     default: {}
     description: "named model variants beside the paper's model, each run for its surfaces, seeds and every operating point under results/variants/{name}/ (docs/model.md, 'Model variants'); the paper's model is the rest of the config"
     propertyNames:
-      pattern: "^[A-Za-z][A-Za-z0-9_]{0,39}$"
+      pattern: "^[A-Za-z][A-Za-z0-9_]{0,39}(?!\\n)$"
       not: {const: paper}
       description: "a name of letters, digits and underscores starting with a letter, at most 40 characters, not 'paper' (the paper's model is the main results tree)"
     additionalProperties:
@@ -298,7 +298,7 @@ properties:
         default: {}
         description: "measured acceleration CSVs (columns time_s, acceleration_m_s2) by operating point: a name in operating_points mapped to a path (compared with every grade) or to a mapping of grade names (in surfaces) to paths; paths relative to the working directory; {} or null = none"
         propertyNames:
-          pattern: "^[A-Za-z][A-Za-z0-9_]*$"
+          pattern: "^[A-Za-z][A-Za-z0-9_]{0,63}(?!\\n)$"
           description: "an operating-point name"
         additionalProperties:
           type: [string, object]
@@ -306,7 +306,7 @@ properties:
           minProperties: 1
           description: "a CSV path, or a mapping grade -> CSV path"
           propertyNames:
-            pattern: "^[A-Za-z][A-Za-z0-9_]*$"
+            pattern: "^[A-Za-z][A-Za-z0-9_]{0,63}(?!\\n)$"
             description: "a grade name"
           additionalProperties:
             type: string
@@ -321,8 +321,8 @@ properties:
       case_hardened_steel: {youngs_modulus: 2.1e11, poisson_ratio: 0.3, hardness: 6.84e9}
       cast_iron: {youngs_modulus: 1.3e11, poisson_ratio: 0.27, hardness: 2.2e9}
     propertyNames:
-      pattern: "^[A-Za-z][A-Za-z0-9_]*$"
-      description: "a name of letters, digits and underscores starting with a letter"
+      pattern: "^[A-Za-z][A-Za-z0-9_]{0,63}(?!\\n)$"
+      description: "a name of letters, digits and underscores starting with a letter, at most 64 characters"
     additionalProperties:
       type: object
       additionalProperties: false
@@ -482,8 +482,8 @@ properties:
           grinding: {fractal_dimension_profile: 1.4058, fractal_roughness_profile: 2.2826e-10, Ra_measured: 1.44e-6}
           milling: {fractal_dimension_profile: 1.2183, fractal_roughness_profile: 5.9036e-14, Ra_measured: 3.49e-6}
         propertyNames:
-          pattern: "^[A-Za-z][A-Za-z0-9_]*$"
-          description: "a name of letters, digits and underscores starting with a letter"
+          pattern: "^[A-Za-z][A-Za-z0-9_]{0,63}(?!\\n)$"
+          description: "a name of letters, digits and underscores starting with a letter, at most 64 characters"
         additionalProperties:
           type: object
           additionalProperties: false
@@ -572,8 +572,8 @@ properties:
       op5: {torque: 600.0, speed_rpm: 1300.0}
       op6: {torque: 600.0, speed_rpm: 1600.0}
     propertyNames:
-      pattern: "^[A-Za-z][A-Za-z0-9_]*$"
-      description: "a name of letters, digits and underscores starting with a letter"
+      pattern: "^[A-Za-z][A-Za-z0-9_]{0,63}(?!\\n)$"
+      description: "a name of letters, digits and underscores starting with a letter, at most 64 characters"
     additionalProperties:
       type: object
       additionalProperties: false
