@@ -863,6 +863,9 @@ def write_database(tables: Mapping[str, pd.DataFrame], path: PathType) -> None:
 
     def write(tmp: str) -> None:
         with contextlib.closing(sqlite3.connect(tmp)) as connection:
+            # no rollback journal: the file is new, and it is moved into place only once
+            # complete, so a journal could only outlive a killed write (.tmp-journal)
+            connection.execute("PRAGMA journal_mode=OFF")
             for name, frame in frames.items():
                 frame.to_sql(name, connection, index=False, if_exists="replace")
                 keys = [c for c in KEY_COLUMNS.get(name, ()) if c in frame.columns]

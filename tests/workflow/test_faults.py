@@ -30,3 +30,56 @@ def test_stale_temporary_file_of_a_killed_write_is_removed(tmp_path):
     write_csv(pd.DataFrame({"a": np.arange(3)}), tmp_path / "table.csv")
     assert not stale.exists()
     assert (tmp_path / "table.csv").read_text().splitlines()[0] == "a"
+
+
+def test_a_database_write_killed_half_way_leaves_nothing_after_the_next_write(tmp_path):
+    """SIGKILL a process in the middle of writing results/roughgear.sqlite (its temporary
+    file open, a table half inserted), then write the database again: the old temporary
+    file and any SQLite journal beside it are gone, and the database is complete."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    target = tmp_path / "roughgear.sqlite"
+    # the real writer, paused inside its transaction by a slow DataFrame.to_sql
+    code = f"""
+import time, pandas as pd
+from roughgear import database
+original = pd.DataFrame.to_sql
+def slow(self, name, con, *args, **kwargs):
+    original(self, name, con, *args, **kwargs)
+    con.execute("BEGIN")  # an open write transaction, as in any insert, when the kill comes
+    con.execute("CREATE TABLE half_written (a)")
+    con.execute("INSERT INTO half_written VALUES (1)")
+    time.sleep(60)
+pd.DataFrame.to_sql = slow
+database.write_database({{"surfaces": database.empty_table("surfaces")}}, {str(target)!r})
+"""
+    child = subprocess.Popen([sys.executable, "-c", code], start_new_session=True)
+    deadline = time.monotonic() + 60
+    while not list(tmp_path.glob(".roughgear.sqlite.*.tmp")) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    time.sleep(0.5)  # inside the first table's insert and its sleep
+    os.killpg(child.pid, signal.SIGKILL)
+    child.wait(timeout=30)
+    left = sorted(p.name for p in tmp_path.iterdir())
+    assert left and not target.exists(), left  # the kill hit the write, not before or after it
+    assert not [name for name in left if name.endswith("-journal")], "the write keeps a journal"
+
+    from roughgear import database
+    from roughgear.results import read
+
+    database.write_database({"surfaces": database.empty_table("surfaces")}, target)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["roughgear.sqlite"]
+    assert read("surfaces", target).empty
+
+
+def test_a_stale_sqlite_journal_beside_a_temporary_file_is_swept(tmp_path):
+    from roughgear import database
+
+    for suffix in (".tmp", ".tmp-journal", ".tmp-wal", ".tmp-shm"):
+        (tmp_path / f".roughgear.sqlite.x1y2{suffix}").write_text("stale")
+    database.write_database({"surfaces": database.empty_table("surfaces")}, tmp_path / "roughgear.sqlite")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["roughgear.sqlite"]
