@@ -271,6 +271,9 @@ def _coerce_numbers(value: Any, schema: Mapping[str, Any], root: Mapping[str, An
     if isinstance(value, str) and value.lower() in ("true", "false") and (
             merged.get("type") == "boolean" or any(item is True for item in merged.get("enum", []))):
         return value.lower() == "true"  # `snakemake --config` passes true/false as text
+    types = merged.get("type") if isinstance(merged.get("type"), list) else [merged.get("type")]
+    if "integer" in types and isinstance(value, float) and value.is_integer() and abs(value) < 2.0**53:
+        return int(value)  # 1000.0 or 1e3 (YAML 1.2) where an integer is meant: the same number
     if merged.get("type") in ("number", "integer") and isinstance(value, str):
         try:
             return int(value) if merged["type"] == "integer" else float(value)
@@ -428,6 +431,7 @@ def _check_cross_keys(config: Mapping[str, Any]) -> None:
                           f"config.mesh.max_force = {config['mesh']['max_force']!r} N")
     _check_sensitivity(config["sensitivity"], config["mesh"]["max_force"] * geometry.driving.base_radius)
     _check_variants(config, geometry)
+    _check_dynamics_runs(config)
     _check_bem(config)
     low, high = config["specimens"]["pressure_range"]
     if not low < high:
@@ -453,6 +457,61 @@ def _check_cross_keys(config: Mapping[str, Any]) -> None:
                 f"config.{where}.cutoff_length = {params['cutoff_length']!r}: must be smaller "
                 f"than sample_length = {params['sample_length']!r} m"
             )
+
+
+def _dynamics_speeds(config: Mapping[str, Any]) -> list[tuple[str, float]]:
+    """Every driving speed a dynamics run of the config sees, with the key it comes from:
+    the operating points, the maps' speed grid and the sensitivity bounds (the design
+    samples between them)."""
+    speeds = [(f"config.operating_points.{name}.speed_rpm", float(point["speed_rpm"]))
+              for name, point in config["operating_points"].items()]
+    speeds += [(f"config.maps.speed_rpm[{i}]", float(speed)) for i, speed in enumerate(config["maps"]["speed_rpm"])]
+    bounds = config["sensitivity"]["bounds"].get("speed_rpm")
+    speeds += [(f"config.sensitivity.bounds.speed_rpm[{i}]", float(speed)) for i, speed in enumerate(bounds or ())]
+    return speeds
+
+
+def _check_dynamics_runs(config: Mapping[str, Any]) -> None:
+    """What :func:`roughgear.dynamics.simulate` and the record metrics would refuse, at every
+    speed of the config (:func:`_dynamics_speeds`), before any job: a mesh harmonic at or
+    beyond the Nyquist frequency of the output, more output samples or (as a lower bound,
+    before the stability cap) more RK4 steps than :mod:`roughgear.dynamics.limits` allows."""
+    from roughgear.dynamics import limits
+    from roughgear.gear.geometry import hunting_period
+
+    dynamics = config["dynamics"]
+    rate, harmonics = float(dynamics["output_rate"]), int(dynamics["harmonics"])
+    teeth = int(config["gear"]["teeth_driving"])
+    periods = int(dynamics["max_discard_periods"]) + int(dynamics["record_periods"])
+    hunting = hunting_period(teeth, int(config["gear"]["teeth_driven"])) * int(config["deviations"]["hunting_periods"])
+    for where, speed in _dynamics_speeds(config):
+        f_m = teeth * speed / 60.0
+        if harmonics * f_m >= 0.5 * rate:
+            raise ConfigError(
+                f"config.dynamics.harmonics = {harmonics}: harmonic {harmonics} of the mesh frequency "
+                f"{f_m:.6g} Hz at {where} = {speed:g} reaches the Nyquist frequency {0.5 * rate:g} Hz of "
+                f"config.dynamics.output_rate = {rate:g}; allowed: harmonics < {0.5 * rate / f_m:.4g} at "
+                f"that speed, or output_rate > {2.0 * harmonics * f_m:.6g} Hz")
+        samples = math.ceil(int(dynamics["record_periods"]) * rate / f_m - 1e-9)
+        if samples > limits.MAX_OUTPUT_SAMPLES:
+            raise ConfigError(
+                f"{where} = {speed:g}: config.dynamics.record_periods = {dynamics['record_periods']} at "
+                f"output_rate = {rate:g} Hz gives {samples} samples; allowed: at most "
+                f"{limits.MAX_OUTPUT_SAMPLES} (a higher speed, fewer periods or a lower rate)")
+        if config["variants"] and where.startswith("config.operating_points"):
+            hunting_samples = hunting * math.ceil(rate / f_m - 1e-9)
+            if hunting_samples > limits.MAX_OUTPUT_SAMPLES:
+                raise ConfigError(
+                    f"{where} = {speed:g}: the model variants record config.deviations.hunting_periods = "
+                    f"{config['deviations']['hunting_periods']} hunting periods ({hunting} mesh periods), "
+                    f"{hunting_samples} samples at output_rate = {rate:g} Hz; allowed: at most "
+                    f"{limits.MAX_OUTPUT_SAMPLES} (a higher speed, a lower rate or no variants)")
+        steps = periods * int(dynamics["steps_per_mesh_period"])
+        if steps > limits.MAX_STEPS:
+            raise ConfigError(
+                f"config.dynamics.steps_per_mesh_period = {dynamics['steps_per_mesh_period']} x "
+                f"{periods} mesh periods (max_discard_periods + record_periods) = {steps} RK4 steps; "
+                f"allowed: at most {limits.MAX_STEPS}")
 
 
 # keys of a variant that choose its rough contact (not allowed beside contact_of)

@@ -394,6 +394,31 @@ REFUSALS += [
         "operating_points": {"1st": {"torque": 100.0, "speed_rpm": 1000.0}}},
         "roughgear config error: config.operating_points.1st: the name '1st'"),
 ]
+REFUSALS += [
+    # what a dynamics run refuses, refused before any job (limits of roughgear/dynamics/limits.py)
+    _bad_key("dynamics.stability_factor", ["dynamics", "stability_factor"], 0.45),
+    Refusal("dynamics.harmonics=25 (Nyquist at 2000 rpm)", _override(["dynamics", "harmonics"], 25),
+            "roughgear config error: config.dynamics.harmonics = 25: harmonic 25 of the mesh frequency 1166.67 Hz "
+            "at config.operating_points.op1.speed_rpm = 2000"),
+    Refusal("operating point at 9000 rpm (Nyquist of the 5th harmonic)",
+            _override(["operating_points", "op1", "speed_rpm"], 9000.0),
+            "roughgear config error: config.dynamics.harmonics = 5:", "speed_rpm = 9000 reaches the Nyquist"),
+    Refusal("operating point at 0.5 rpm (output samples)", _override(["operating_points", "op1", "speed_rpm"], 0.5),
+            "roughgear config error: config.operating_points.op1.speed_rpm = 0.5:", "31200000 samples"),
+    Refusal("maps speed grid at 9000 rpm", _override(["maps", "speed_rpm"], [1000.0, 1500.0, 9000.0]),
+            "roughgear config error: config.dynamics.harmonics = 5:", "config.maps.speed_rpm[2] = 9000"),
+    Refusal("sensitivity speed bound at 9000 rpm", _override(["sensitivity", "bounds", "speed_rpm"], [1000.0, 9000.0]),
+            "roughgear config error: config.dynamics.harmonics = 5:", "config.sensitivity.bounds.speed_rpm[1] = 9000"),
+    Refusal("variants' hunting records at 10 rpm", lambda workdir: {
+        **_override(["operating_points", "op1", "speed_rpm"], 10.0)(workdir), "deviations": {"hunting_periods": 3}},
+        "roughgear config error: config.operating_points.op1.speed_rpm = 10:", "the model variants record"),
+    Refusal("RK4 steps beyond the cap", lambda workdir: {
+        **yaml.safe_load(TEST_CONFIG.read_text()),
+        "dynamics": {"steps_per_mesh_period": 100000, "max_discard_periods": 30000}},
+        "roughgear config error: config.dynamics.steps_per_mesh_period = 100000", "allowed: at most 2000000000"),
+    _bad_key("base_seed", ["base_seed"], 10**40),
+    _bad_key("base_seed", ["base_seed"], 1000.5),
+]
 REFUSALS_BY_ID = {case.id: case for case in REFUSALS}
 assert len(REFUSALS_BY_ID) == len(REFUSALS), "two refusal cases share an id"
 
@@ -478,3 +503,21 @@ def test_the_shipped_configs_read_the_same_in_snakemake_and_in_roughgear():
     for path in [ROOT / "config/config.yaml", TEST_CONFIG]:
         ours, theirs = read_config_file(path), dict(load_configfile(str(path)))
         assert validate_config(ours) == validate_config(theirs)
+
+
+def test_an_integral_float_where_an_integer_is_meant_is_that_integer():
+    """base_seed: 1000.0 (or 1e3, a float in YAML 1.2) is the seed 1000, not a TypeError in
+    the first surface job; 1000.5 is refused (REFUSALS)."""
+    study = yaml.safe_load(TEST_CONFIG.read_text())
+    study["base_seed"], study["contact"]["levels"] = 1000.0, 2.0e2
+    config = validate_config(study)
+    assert config["base_seed"] == 1000 and type(config["base_seed"]) is int
+    assert config["contact"]["levels"] == 200 and type(config["contact"]["levels"]) is int
+
+
+def test_the_schema_s_stability_limit_is_the_integrator_s():
+    from roughgear.config import load_schema
+    from roughgear.dynamics import limits
+
+    schema = load_schema(SCHEMA)
+    assert schema["properties"]["dynamics"]["properties"]["stability_factor"]["maximum"] == limits.MAX_STABILITY_FACTOR

@@ -28,6 +28,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from roughgear import checks
 from roughgear.dynamics import integrator as _integ
+from roughgear.dynamics import limits
 from roughgear.dynamics.deviations import PairSeparation
 from roughgear.dynamics.statics import mean_mesh_stiffness, natural_frequencies, static_equilibrium
 from roughgear.dynamics.system import DOF_NAMES, GearSystem
@@ -47,10 +48,9 @@ logger = logging.getLogger(__name__)
 #: How the mesh law enters the equations of motion (see :func:`simulate`).
 Coupling = Literal["table", "update"]
 
-# Output arrays larger than this are refused (memory guard).
-_MAX_OUTPUT_SAMPLES = 20_000_000
-# Largest number of steps in one run.
-_MAX_STEPS = 2_000_000_000
+# memory and time guards, shared with the config check (roughgear/dynamics/limits.py)
+_MAX_OUTPUT_SAMPLES = limits.MAX_OUTPUT_SAMPLES
+_MAX_STEPS = limits.MAX_STEPS
 
 
 @dataclass(frozen=True)
@@ -86,7 +86,8 @@ class StepRule:
     def __post_init__(self) -> None:
         checks.integer("StepRule.steps_per_mesh_period", self.steps_per_mesh_period, 10)
         checks.in_range(
-            "StepRule.stability_factor", self.stability_factor, 0.0, 0.4, low_open=True
+            "StepRule.stability_factor", self.stability_factor, 0.0, limits.MAX_STABILITY_FACTOR,
+            low_open=True
         )
 
 

@@ -160,8 +160,9 @@ properties:
   base_seed:
     type: integer
     minimum: 0
+    maximum: 9223372036854775807
     default: 20240615
-    description: "entropy of the random phases; realisation s uses SeedSequence(base_seed, spawn_key=(s,))"
+    description: "entropy of the random phases; realisation s uses SeedSequence(base_seed, spawn_key=(s,)); 0 to 2^63-1 (a netCDF attribute of every file)"
 
   surface_defaults:
     description: "surface parameters shared by every named surface unless it overrides them"
@@ -601,7 +602,7 @@ properties:
       bearing_damping_ratio: {type: number, minimum: 0, maximum: 1, default: 0.05, description: "bearing damping ratio, 0 to 1"}
       mesh_damping_ratio: {type: number, minimum: 0, maximum: 1, default: 0.05, description: "mesh damping ratio, 0 to 1 (c_m = 2 zeta sqrt(k_mean m_e))"}
       steps_per_mesh_period: {type: integer, minimum: 20, maximum: 100000, default: 100, description: "RK4 steps per mesh period before the stability cap, 20 to 100000"}
-      stability_factor: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.05, description: "step cap dt <= factor / f_max (highest natural frequency), 0 < factor <= 0.5"}
+      stability_factor: {type: number, exclusiveMinimum: 0, maximum: 0.4, default: 0.05, description: "step cap dt <= factor / f_max (highest natural frequency), 0 < factor <= 0.4 (roughgear.dynamics.limits)"}
       min_discard_periods: {type: integer, minimum: 0, default: 50, description: "mesh periods always discarded as transient"}
       max_discard_periods: {type: integer, minimum: 1, default: 2000, description: "at most this many mesh periods discarded while waiting for steady state"}
       record_periods: {type: integer, minimum: 1, maximum: 100000, default: 182, description: "mesh periods recorded (182 holds whole 50 kHz samples at every Table 3 speed)"}
