@@ -38,6 +38,83 @@ surfaces:
     accuracy_grade: 7
     deviation_fraction: 0.5
 
+# The gear pair (paper Table 1; what the paper leaves out is inferred, reference gear sheet).
+gear:
+  teeth_driving: 35                 # z_p
+  teeth_driven: 34                  # z_g
+  module: 4.0e-3                    # m
+  pressure_angle_deg: 25.0          # degrees
+  shift_driving: 0.2565             # profile-shift coefficients x_p, x_g
+  shift_driven: 0.2596
+  face_width: 35.0e-3               # m
+  addendum_coefficient: 1.0         # rack h_a* (assumed)
+  tip_clearance_coefficient: 0.25   # rack c* (assumed)
+  cutter_tip_radius_coefficient: null   # null = c* / (1 - sin alpha_0)
+  tip_shortening: false
+  centre_distance: null             # m; null = backlash-free
+  bore_radius_driving: 33.7e-3      # m, from Table 1's mass and inertia (gear sheet 2.4)
+  bore_radius_driven: 33.4e-3       # m
+  mass_driving: 3.1791              # kg
+  mass_driven: 2.9387               # kg
+  inertia_driving: 9.47e-3          # kg m2
+  inertia_driven: 8.29e-3           # kg m2
+  material: gear_steel              # E, nu of the tooth stiffness (a name in materials)
+
+# Materials: E (Pa), nu (-), indentation hardness H (Pa). gear_steel is the paper's
+# "structural steel" as the paper's numbers need it (H = 0.994 GPa, docs/model.md);
+# case_hardened_steel the flank of a ground grade-5/6 gear (60 HRC).
+materials:
+  gear_steel: {youngs_modulus: 2.1e11, poisson_ratio: 0.3, hardness: 9.94e8}
+  case_hardened_steel: {youngs_modulus: 2.1e11, poisson_ratio: 0.3, hardness: 6.84e9}
+  cast_iron: {youngs_modulus: 1.3e11, poisson_ratio: 0.27, hardness: 2.2e9}
+
+# Contact curves (Eqs. 7-10) of every surface, and the traditional comparator (Eqs. 3, 9).
+contact:
+  material: gear_steel              # the tooth-surface material of the paper's model
+  levels: 300                       # flat positions of the sweep
+  first_approach_fraction: 1.0e-4   # first approach / highest peak
+  plastic_stiffness: derivative     # fully plastic asperity: dP/d(delta) (reference B.2)
+  nominal_area: null                # m2; null = the generated patch
+  traditional: {variant: T1, elastic_stiffness: hertz}
+  summary_loads: 100
+
+# Operating points (paper Table 3): driving torque (N m) and speed (rpm).
+operating_points:
+  op1: {torque: 125.0, speed_rpm: 2000.0}
+  op2: {torque: 250.0, speed_rpm: 2000.0}
+  op3: {torque: 400.0, speed_rpm: 2000.0}
+  op4: {torque: 600.0, speed_rpm: 1000.0}
+  op5: {torque: 600.0, speed_rpm: 1300.0}
+  op6: {torque: 600.0, speed_rpm: 1600.0}
+
+# The 6-DOF dynamics (Eqs. 13-16); the rest of the section (steps, steady state, figure
+# choices) is in config/README.md.
+dynamics:
+  contact_model: proposed           # proposed | traditional | hertz
+  bearing_stiffness: 1.9e8          # N/m (assumed, gear sheet 4.3)
+  bearing_damping_ratio: 0.05
+  mesh_damping_ratio: 0.05
+  record_periods: 182               # mesh periods recorded (whole 50 kHz samples at every Table 3 speed)
+  output_rate: 50000.0              # Hz, the experiment's sampling rate
+  harmonics: 5                      # mesh harmonics reported
+
+# Sensitivity maps (Figs. 20-22): base point and 7-point grids around it.
+maps:
+  base: {torque: 300.0, speed_rpm: 1000.0, fractal_dimension: 2.5, fractal_roughness: 1.0e-9}
+  torque: [100.0, 200.0, 300.0, 400.0, 500.0, 600.0, 700.0]            # N m
+  speed_rpm: [500.0, 750.0, 1000.0, 1250.0, 1500.0, 1750.0, 2000.0]    # rpm
+  fractal_dimension: [2.35, 2.4, 2.45, 2.5, 2.55, 2.6, 2.65]
+  fractal_roughness: [1.0e-11, 3.1623e-11, 1.0e-10, 3.1623e-10, 1.0e-9, 3.1623e-9, 1.0e-8]   # m
+  realisations: 2                   # seeds per map point
+  surface: {grid_points: 256}
+
+# ISO 1328-1 flank deviations of the variants with deviations (beyond the paper).
+deviations:
+  edition: "2013"                   # tolerance formulas of ISO 1328-1:2013
+  eccentricity_share: 0.5           # share of F_p that is a once-per-revolution eccentricity
+  hunting_periods: 1                # hunting-tooth periods recorded (1190 mesh periods)
+  sideband_orders: 3                # shaft-order sidebands k = 1..3 around f_m and 2 f_m
+
 # Model variants beside the paper's model (which is the rest of this file, unchanged): each
 # runs for every grade, seed and operating point in results/variants/<name>/ (docs/model.md,
 # "Model variants"). `complete`: both flanks rough, case-hardened flanks, the rough layer in
