@@ -432,6 +432,7 @@ def _check_cross_keys(config: Mapping[str, Any]) -> None:
     _check_sensitivity(config["sensitivity"], config["mesh"]["max_force"] * geometry.driving.base_radius)
     _check_variants(config, geometry)
     _check_dynamics_runs(config)
+    _check_height_scales(config)
     _check_bem(config)
     low, high = config["specimens"]["pressure_range"]
     if not low < high:
@@ -469,6 +470,46 @@ def _dynamics_speeds(config: Mapping[str, Any]) -> list[tuple[str, float]]:
     bounds = config["sensitivity"]["bounds"].get("speed_rpm")
     speeds += [(f"config.sensitivity.bounds.speed_rpm[{i}]", float(speed)) for i, speed in enumerate(bounds or ())]
     return speeds
+
+
+#: Largest expected rms height Sq of a W-M surface over its sample length L: the asperity
+#: laws and the BEM are small-slope contact theories, heights far below the lateral scales
+#: (the paper's grades: Sq/L = 0.1 %; the default maps grid reaches 1.5 % at D3 = 2.35,
+#: G3 = 1e-8 m; D3 = 2.01 with G3 = 1e-12 m would be 49 %).
+MAX_SQ_OVER_SAMPLE_LENGTH = 0.05
+
+
+def _check_height_scale(where: str, dimension: float, roughness: float, params: Mapping[str, Any]) -> None:
+    from roughgear.surface import rms_height_closed_form
+
+    length = float(params["sample_length"])
+    sq = rms_height_closed_form(float(dimension), float(roughness), length, float(params["gamma"]))
+    if not sq <= MAX_SQ_OVER_SAMPLE_LENGTH * length:
+        raise ConfigError(
+            f"{where}: D3 = {dimension:g} with G3 = {roughness:g} m gives an expected rms height Sq = "
+            f"{sq:.3g} m, {100 * sq / length:.3g} % of the sample length {length:g} m; allowed: Sq <= "
+            f"{100 * MAX_SQ_OVER_SAMPLE_LENGTH:g} % of it (small-slope contact; a smaller G3 "
+            "lowers Sq)")
+
+
+def _check_height_scales(config: Mapping[str, Any]) -> None:
+    """Sq of every W-M surface of the config against its sample length: each surface, and
+    the four corners of the maps grid and of the sensitivity bounds (Sq = G^(D-2) L^(3-D)
+    times a factor is monotone in G3 and in D3, so its largest value is at a corner)."""
+    for name in config["surfaces"]:
+        if not is_measured(config, name):
+            params = surface_parameters(config, name)
+            _check_height_scale(f"config.surfaces.{name}", params["fractal_dimension"],
+                                params["fractal_roughness"], params)
+    maps, bounds = config["maps"], config["sensitivity"]["bounds"]
+    params = map_surface_parameters(config)
+    for where, dimensions, roughnesses in (
+            ("config.maps (grid corner)", maps["fractal_dimension"], maps["fractal_roughness"]),
+            ("config.sensitivity.bounds (corner)", bounds.get("fractal_dimension") or maps["fractal_dimension"],
+             bounds.get("fractal_roughness") or maps["fractal_roughness"])):
+        for dimension in (min(dimensions), max(dimensions)):
+            for roughness in (min(roughnesses), max(roughnesses)):
+                _check_height_scale(where, dimension, roughness, params)
 
 
 def _check_dynamics_runs(config: Mapping[str, Any]) -> None:

@@ -416,6 +416,18 @@ REFUSALS += [
         **yaml.safe_load(TEST_CONFIG.read_text()),
         "dynamics": {"steps_per_mesh_period": 100000, "max_discard_periods": 30000}},
         "roughgear config error: config.dynamics.steps_per_mesh_period = 100000", "allowed: at most 2000000000"),
+    # physical plausibility: the expected rms height against the sample length, one G3 range
+    Refusal("D3 = 2.01 with G3 = 1e-12 m (Sq half the patch)", lambda workdir: {
+        **yaml.safe_load(TEST_CONFIG.read_text()),
+        "surfaces": {**yaml.safe_load(TEST_CONFIG.read_text())["surfaces"],
+                     "grade5": {"fractal_dimension": 2.01, "fractal_roughness": 1.0e-12, "accuracy_grade": 5}}},
+        "roughgear config error: config.surfaces.grade5: D3 = 2.01 with G3 = 1e-12 m", "49.5 % of the sample length"),
+    _bad_key("maps.fractal_roughness[1]", ["maps", "fractal_roughness"], [1.0e-10, 10.0]),
+    Refusal("maps grid corner with Sq a third of the patch", _override(["maps", "fractal_roughness"], [1.0e-10, 1.0e-9, 1.0e-4]),
+            "roughgear config error: config.maps (grid corner): D3 = 2.4 with G3 = 0.0001 m", "34.5 %"),
+    Refusal("sensitivity bounds corner with Sq beyond the patch",
+            _override(["sensitivity", "bounds", "fractal_roughness"], [1.0e-10, 1.0e-3]),
+            "roughgear config error: config.sensitivity.bounds (corner): D3 = 2.4 with G3 = 0.001 m"),
     _bad_key("base_seed", ["base_seed"], 10**40),
     _bad_key("base_seed", ["base_seed"], 1000.5),
 ]

@@ -627,7 +627,7 @@ properties:
           torque: {type: number, exclusiveMinimum: 0, default: 300.0, description: "base driving torque in N m (must be in maps.torque)"}
           speed_rpm: {type: number, exclusiveMinimum: 0, default: 1000.0, description: "base speed in rpm (must be in maps.speed_rpm)"}
           fractal_dimension: {type: number, exclusiveMinimum: 2, exclusiveMaximum: 3, default: 2.5, description: "base D3 (must be in maps.fractal_dimension)"}
-          fractal_roughness: {type: number, exclusiveMinimum: 0, default: 1.0e-9, description: "base G3 in m (must be in maps.fractal_roughness)"}
+          fractal_roughness: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3, default: 1.0e-9, description: "base G3 in m (must be in maps.fractal_roughness)"}
       torque:
         type: array
         minItems: 2
@@ -649,9 +649,9 @@ properties:
       fractal_roughness:
         type: array
         minItems: 2
-        items: {type: number, exclusiveMinimum: 0}
+        items: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
         default: [1.0e-11, 3.1623e-11, 1.0e-10, 3.1623e-10, 1.0e-9, 3.1623e-9, 1.0e-8]
-        description: "G3 grid in m"
+        description: "G3 grid in m, each 0 < G3 <= 1e-3 (the range of surfaces.<name>.fractal_roughness)"
       realisations: {type: integer, minimum: 1, maximum: 100, default: 2, description: "seeds per map point, 1 to 100"}
       surface:
         description: "surface parameters of the map surfaces (override surface_defaults)"
