@@ -290,6 +290,9 @@ RULE_SLICES: dict[str, Callable[..., dict[str, Any]]] = {
                                     "model": chain_slice(c)},
     "sobol": lambda c: {"settings": canonical(c["sensitivity"])},
     "contact_bem": lambda c: {"bem": canonical({key: c["bem"][key] for key in BEM_SOLVE_KEYS})},
+    # the elastic reference: the same solve without the hardness cap
+    "contact_bem_elastic": lambda c: {"bem": canonical({key: c["bem"][key] for key in BEM_SOLVE_KEYS
+                                                        if key != "plasticity"})},
     "bem_figure": _bem_labels,
     "contact_figures": lambda c: {**_specimen_check(c),
                                   "level_fraction": c["asperities"]["figure_level_fraction"]},

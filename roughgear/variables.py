@@ -271,6 +271,23 @@ _CONTACT_BEM = OutputFile(
                               "the contact stage's level index that was solved")},
 )
 
+_CONTACT_BEM_ELASTIC = OutputFile(
+    "results/contact/{surface}/seed{seed}_bem_elastic.nc",
+    data_vars={
+        **{name: variable for name, variable in _CONTACT_BEM.data_vars.items() if name != "plastic_area"},
+        "proposed_load": Variable(
+            "N", "normal load of the proposed model with an elastic hardness (H = inf)",
+            "the proposed model (Eqs. 7-10) on the same asperities with H = inf: every asperity "
+            "Hertz, over every level of the contact stage's sweep"),
+        "proposed_stiffness": Variable(
+            "N m-1", "normal contact stiffness of the proposed model with an elastic hardness (H = inf)",
+            "dP/d(approach) of that model, the sum of the asperities' Hertz stiffnesses 2 E* sqrt(R delta)"),
+    },
+    coords={"level": _CONTACT_BEM.coords["level"],
+            "contact_level": Variable("1", "index of the flat position in the contact stage's sweep",
+                                      "every level of the contact stage (the proposed elastic curve)")},
+)
+
 # --- stage 4: mesh stiffness tables ---------------------------------------------------------
 
 _MESH_DATA = {
@@ -620,6 +637,7 @@ OUTPUT_FILES: Mapping[str, OutputFile] = MappingProxyType({
     "contact": _CONTACT,
     "contact_summary": _CONTACT_SUMMARY,
     "contact_bem": _CONTACT_BEM,
+    "contact_bem_elastic": _CONTACT_BEM_ELASTIC,
     "mesh": _MESH,
     "quasi_static": _QUASI_STATIC,
     "dynamics": _DYNAMICS,

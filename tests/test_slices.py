@@ -70,7 +70,8 @@ EXPECTED: list[tuple[str, set[str]]] = [
     ("bem.enabled", set()),  # whether the BEM rules exist
     ("bem.surfaces", {"bem_figure"}),
     ("bem.seeds", {"bem_figure"}),
-    ("bem.*", {"contact_bem"}),
+    ("bem.plasticity", {"contact_bem"}),
+    ("bem.*", {"contact_bem", "contact_bem_elastic"}),
     ("materials.gear_steel.hardness", {"contact"} | CHAIN),  # not the teeth's elasticity
     ("materials.gear_steel.*", {"contact", "mesh"} | CHAIN),
     ("materials.case_hardened_steel.hardness", {"contact_variant"}),

@@ -27,6 +27,8 @@ elastoplastic contact between rough surfaces. Appl. Surf. Sci. 425:1138-1157.
 
 from __future__ import annotations
 
+import math
+
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Literal, get_args
@@ -161,7 +163,8 @@ class Material:
         Hertz equivalent modulus E*, Pa (sheet B.1).
     hardness : float
         Indentation hardness H of the softer body, Pa (H = 2.8 Y if only the yield
-        strength Y is known).
+        strength Y is known); ``math.inf`` for a material that never yields (every spot
+        Hertz in :func:`kogut_etsion`: the elastic reference of the BEM check).
     poisson_ratio : float
         Poisson ratio of the softer body, - ; it sets the hardness coefficient K.
 
@@ -182,7 +185,9 @@ class Material:
 
     def __post_init__(self) -> None:
         checks.positive_values("material.effective_modulus", self.effective_modulus)
-        checks.positive_values("material.hardness", self.hardness)
+        if not self.hardness > 0.0:  # math.inf is allowed: an elastic material that never yields
+            raise ConfigError(f"material.hardness = {self.hardness!r} is out of range; allowed: > 0 "
+                              "(inf for a purely elastic contact)")
         checks.poisson_ratio("material.poisson_ratio", self.poisson_ratio)
 
     @property
@@ -448,6 +453,19 @@ def kogut_etsion(
     if not np.all(np.isfinite(delta)):
         raise ConfigError("interference contains a non-finite value; allowed: finite numbers, m")
     radius = checks.positive_values("tip_radius", tip_radius)
+    e_star = material.effective_modulus
+    if not math.isfinite(material.hardness):
+        # H = inf: no asperity ever yields, Hertz at every interference (the limit of the
+        # table for delta_c -> inf, evaluated directly: A_c, P_c are then infinite)
+        delta, radius = np.broadcast_arrays(delta, radius)
+        touching = delta > 0.0
+        depth = np.where(touching, delta, 0.0)
+        return AsperityResponse(
+            area=np.pi * radius * depth,
+            load=(4.0 / 3.0) * e_star * np.sqrt(radius) * depth**1.5,
+            stiffness=2.0 * e_star * np.sqrt(radius * depth),
+            regime=np.where(touching, REGIME_ELASTIC, REGIME_NONE).astype(np.int8),
+        )
     if critical is None:
         delta_c = _yield_parameter(material) ** 2 * radius
     else:
@@ -467,7 +485,6 @@ def kogut_etsion(
         hardness_coefficient=material.hardness_coefficient,
         plastic_stiffness=plastic_stiffness,
     )
-    e_star = material.effective_modulus
     root_r_dc = np.sqrt(radius * delta_c)
     critical_area = np.pi * radius * delta_c
     critical_load = (4.0 / 3.0) * e_star * root_r_dc * delta_c

@@ -15,14 +15,17 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
+from roughgear.asperity import AsperityCatalogue
 from roughgear.contact.bem import BEM_LIBRARY, bem_contact_curve
+from roughgear.contact.laws import Material
+from roughgear.contact.proposed import proposed_curve
 from roughgear.contact.comparator import CURVE_MODELS as MODELS
 from roughgear.errors import NumericalError
 from roughgear.interpolate import interpolate_loglog
 from roughgear.io import check_finite, provenance_attributes
 from roughgear.variables import describe
 
-__all__ = ["bem_level_indices", "bem_job", "bem_comparison_table"]
+__all__ = ["bem_level_indices", "bem_job", "bem_elastic_job", "bem_comparison_table"]
 
 
 def bem_level_indices(n_levels: int, count: int | None) -> np.ndarray:
@@ -123,22 +126,78 @@ def bem_job(surface_ds: xr.Dataset, contact_ds: xr.Dataset, *, levels: int | Non
     return ds
 
 
-def bem_comparison_table(pairs: Sequence[tuple[xr.Dataset, xr.Dataset]]) -> pd.DataFrame:
+def bem_elastic_job(surface_ds: xr.Dataset, contact_ds: xr.Dataset, catalogue: AsperityCatalogue, *,
+                    eq5_factor: int, levels: int | None, tolerance: float,
+                    stiffness_step: float = 0.01) -> xr.Dataset:
+    """The elastic reference of the BEM check: an elastic BEM solve and the proposed model
+    with an elastic hardness (H = inf) on the same asperities.
+
+    The default comparison pits the proposed model against a BEM capped at the same
+    hardness; this one leaves plasticity out of both, so that what differs is the
+    asperity picture itself (independent Hertz spots on truncated peaks against the
+    elastic half-space with all its interaction).
+
+    Parameters
+    ----------
+    surface_ds, contact_ds : xarray.Dataset
+        As for :func:`bem_job` (the contact file gives E*, nu, the sweep, the nominal area
+        and the plastic-stiffness convention).
+    catalogue : AsperityCatalogue
+        The asperities of the same surface and seed (stage 2).
+    eq5_factor : int
+        Factor of Eq. 5 the catalogue was made with.
+    levels, tolerance, stiffness_step
+        As for :func:`bem_job` (``plasticity`` is False).
+
+    Returns
+    -------
+    xarray.Dataset
+        :func:`bem_job`'s variables of the elastic solve (without ``plastic_area``) over
+        ``level``, and ``proposed_load`` (N), ``proposed_stiffness`` (N m-1) over
+        ``contact_level``, every level of the contact stage's sweep.
+    """
+    bem = bem_job(surface_ds, contact_ds, levels=levels, plasticity=False, tolerance=tolerance,
+                  stiffness_step=stiffness_step)
+    elastic = Material(effective_modulus=float(contact_ds.attrs["effective_modulus"]), hardness=math.inf,
+                       poisson_ratio=float(contact_ds.attrs["poisson_ratio"]))
+    curve = proposed_curve(catalogue, elastic, contact_ds["flat_height"].values,
+                           nominal_area=float(contact_ds.attrs["nominal_area"]), eq5_factor=int(eq5_factor),
+                           plastic_stiffness=str(contact_ds.attrs["plastic_stiffness"]))
+    levels_all = np.arange(contact_ds.sizes["level"])
+    ds = describe(bem.drop_vars("plastic_area").assign(
+        proposed_load=("contact_level", curve.load), proposed_stiffness=("contact_level", curve.stiffness),
+    ).assign_coords(contact_level=("contact_level", levels_all)), "contact_bem_elastic")
+    ds.attrs.update(bem.attrs)
+    ds.attrs["title"] = (f"elastic FFT-BEM contact curve and proposed model with H = inf of "
+                         f"{contact_ds.attrs.get('surface', '')} seed {contact_ds.attrs.get('seed', '')}")
+    ds.attrs["hardness"] = math.inf
+    check_finite(ds, f"elastic BEM {contact_ds.attrs.get('surface', '')}")
+    return ds
+
+
+def bem_comparison_table(pairs: Sequence[tuple[xr.Dataset, xr.Dataset]],
+                         elastic: Sequence[xr.Dataset] = ()) -> pd.DataFrame:
     """Relative difference of each model's K(P) from the BEM's, per load decade and reference.
 
     Parameters
     ----------
     pairs : sequence of (bem, contact) datasets
-        :func:`bem_job` output and the contact-stage file it was solved for.
+        :func:`bem_job` output and the contact-stage file it was solved for (rows with
+        ``hardness = default``: both sides with the material's hardness, or both elastic
+        when ``bem.plasticity`` is false).
+    elastic : sequence of datasets, optional
+        :func:`bem_elastic_job` outputs: rows with ``hardness = elastic``, the proposed
+        model with H = inf against the elastic BEM.
 
     Returns
     -------
     pandas.DataFrame
-        One row per surface, seed, BEM reference (``bem_stiffness``: ``interfacial``, the
+        One row per surface, seed, hardness (``default`` or ``elastic``), BEM reference
+        (``bem_stiffness``: ``interfacial``, the
         -dP/d(mean gap) the asperity models describe, or ``total``, the flat's
         dP/d(approach) with the patch's elastic sinking), model and load decade
-        [10^k, 10^(k+1)) N that holds BEM points: ``surface, seed, bem_stiffness, model,
-        load_low_N, load_high_N, n_points,
+        [10^k, 10^(k+1)) N that holds BEM points: ``surface, seed, hardness, bem_stiffness,
+        model, load_low_N, load_high_N, n_points,
         n_zero_bem_stiffness`` (BEM levels of the decade left out because K_BEM = 0),
         ``mean_relative_difference`` (mean of (K_model - K_BEM)/K_BEM, signed),
         ``mean_abs_relative_difference``, ``max_abs_relative_difference``.
@@ -152,16 +211,20 @@ def bem_comparison_table(pairs: Sequence[tuple[xr.Dataset, xr.Dataset]]) -> pd.D
     plasticity, a level where every contact node sits at the hardness cap and no node
     enters contact between d + h and d - h has exactly zero incremental stiffness.
     """
+    cases = [(bem, "default", {model: (contact["load"].sel(model=model).values,
+                                       contact["stiffness"].sel(model=model).values) for model in MODELS})
+             for bem, contact in pairs]
+    cases += [(bem, "elastic", {"proposed": (bem["proposed_load"].values, bem["proposed_stiffness"].values)})
+              for bem in elastic]
     rows = []
-    for bem, contact in pairs:
+    for bem, hardness, curves in cases:
         for reference, name in (("interfacial", "stiffness_interfacial"), ("total", "stiffness")):
             load = bem["load"].values
             k_bem = bem[name].values
             ok = (load > 0) & (k_bem > 0)
             decade = np.floor(np.log10(np.where(ok, load, 1.0))).astype(np.int64)
-            for model in MODELS:
-                k_model = interpolate_loglog(contact["load"].sel(model=model).values,
-                                             contact["stiffness"].sel(model=model).values, load)
+            for model, (model_load, model_stiffness) in curves.items():
+                k_model = interpolate_loglog(model_load, model_stiffness, load)
                 difference = np.full(load.shape, np.nan)
                 difference[ok] = (k_model[ok] - k_bem[ok]) / k_bem[ok]
                 valid = np.isfinite(difference)
@@ -172,13 +235,14 @@ def bem_comparison_table(pairs: Sequence[tuple[xr.Dataset, xr.Dataset]]) -> pd.D
                     chosen = difference[valid & (decade == k)]
                     zero_stiffness = int(np.count_nonzero(flat & (flat_decade == k)))
                     rows.append(dict(surface=bem.attrs["surface"], seed=int(bem.attrs["seed"]),
-                                     bem_stiffness=reference, model=model, load_low_N=10.0**k,
+                                     hardness=hardness, bem_stiffness=reference, model=model,
+                                     load_low_N=10.0**k,
                                      load_high_N=10.0 ** (k + 1),
                                      n_points=int(chosen.size), n_zero_bem_stiffness=zero_stiffness,
                                      mean_relative_difference=float(chosen.mean()),
                                      mean_abs_relative_difference=float(np.abs(chosen).mean()),
                                      max_abs_relative_difference=float(np.abs(chosen).max())))
-    columns = ["surface", "seed", "bem_stiffness", "model", "load_low_N", "load_high_N", "n_points",
+    columns = ["surface", "seed", "hardness", "bem_stiffness", "model", "load_low_N", "load_high_N", "n_points",
                "n_zero_bem_stiffness", "mean_relative_difference",
                "mean_abs_relative_difference", "max_abs_relative_difference"]
     return pd.DataFrame(rows, columns=columns)

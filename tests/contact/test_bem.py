@@ -69,11 +69,10 @@ def test_hardness_caps_the_mean_contact_pressure():
 
 
 @pytest.fixture(scope="module")
-def wm_bem():
-    """BEM curve of a small W-M surface of the tiny test profile at 6 of its contact levels."""
+def wm_case():
+    """A small W-M surface of the tiny test profile, its asperities and contact curves."""
     pytest.importorskip("ContactMechanics")
     from roughgear.stages.asperities import catalogue_from_dataset, catalogue_job
-    from roughgear.stages.bem import bem_job
     from roughgear.stages.contact import contact_job
     from roughgear.stages.surfaces import surface_job
 
@@ -85,6 +84,15 @@ def wm_bem():
     contact = contact_job(catalogue_from_dataset(catalogue), catalogue.attrs, material=material, levels=200, first_approach_fraction=1e-4,
                           plastic_stiffness="derivative", traditional_variant="T1", elastic_stiffness="hertz",
                           nominal_area=None, sample_length=params["sample_length"], gamma=params["gamma"])
+    return surface, catalogue, contact
+
+
+@pytest.fixture(scope="module")
+def wm_bem(wm_case):
+    """BEM curve of that surface at 6 of its contact levels."""
+    from roughgear.stages.bem import bem_job
+
+    surface, _, contact = wm_case
     return surface, contact, bem_job(surface, contact, levels=6, plasticity=True, tolerance=1e-6)
 
 
@@ -131,6 +139,41 @@ def test_the_interfacial_stiffness_leaves_out_the_sinking_of_the_patch(wm_bem):
     scale = float(contact.attrs["nominal_area"]) / float(contact.attrs["patch_area"])
     sinking = (1.0 / k_tot[-1] - 1.0 / k_int[-1]) * scale
     assert 0.2 < sinking * e_star * side < 5.0
+
+
+def test_the_elastic_reference_pairs_an_elastic_bem_with_the_proposed_model_at_infinite_hardness(wm_case, wm_bem):
+    """Both sides without plasticity: the elastic BEM (load never below the capped one at
+    the same flat) and the proposed model with H = inf on the contact stage's asperities,
+    every spot Hertz, at every level of the sweep; the comparison gains its rows."""
+    from roughgear.contact.laws import Material
+    from roughgear.contact.proposed import proposed_curve
+    from roughgear.stages.asperities import catalogue_from_dataset
+    from roughgear.stages.bem import bem_comparison_table, bem_elastic_job
+
+    surface, contact, bem = wm_bem
+    catalogue_ds = wm_case[1]
+    catalogue = catalogue_from_dataset(catalogue_ds)
+    elastic = bem_elastic_job(surface, contact, catalogue, eq5_factor=int(catalogue_ds.attrs["eq5_factor"]),
+                              levels=6, tolerance=1e-6)
+    assert elastic.sizes["contact_level"] == contact.sizes["level"] and "plastic_area" not in elastic
+    np.testing.assert_array_equal(elastic["level"].values, bem["level"].values)
+    assert np.all(elastic["load"].values >= bem["load"].values * (1 - 1e-6))
+    # the same call with the contact file's own hardness is the contact stage's proposed curve:
+    # the elastic curve differs from it by the hardness only
+    own = Material(float(contact.attrs["effective_modulus"]), float(contact.attrs["hardness"]),
+                   float(contact.attrs["poisson_ratio"]))
+    again = proposed_curve(catalogue, own, contact["flat_height"].values,
+                           nominal_area=float(contact.attrs["nominal_area"]),
+                           eq5_factor=int(catalogue_ds.attrs["eq5_factor"]),
+                           plastic_stiffness=str(contact.attrs["plastic_stiffness"]))
+    np.testing.assert_allclose(again.load, contact["load"].sel(model="proposed").values, rtol=1e-12)
+    proposed = elastic["proposed_load"].values
+    assert np.all(np.diff(proposed) >= 0) and proposed[-1] > again.load[-1]  # no yield: more load
+    table = bem_comparison_table([(bem, contact)], [elastic])
+    rows = table[table["hardness"] == "elastic"]
+    assert set(rows["model"]) == {"proposed"} and set(rows["bem_stiffness"]) == {"interfacial", "total"}
+    assert set(table.loc[table["hardness"] == "default", "model"]) == {"proposed", "traditional"}
+    assert np.all(np.isfinite(rows["mean_relative_difference"]))
 
 
 def test_wm_bem_is_deterministic(wm_bem):

@@ -351,3 +351,27 @@ if HAVE_HYPOTHESIS:
         )
         assert float(big.load) == pytest.approx(scale**2 * float(base.load), rel=1e-9)
         assert float(big.stiffness) == pytest.approx(scale * float(base.stiffness), rel=1e-9)
+
+
+def test_an_infinite_hardness_is_hertz_at_every_interference():
+    """H = inf (a material that never yields, the BEM's elastic reference): every touching
+    asperity follows Hertz, far beyond the interference at which the finite-H law yields."""
+    import math
+
+    elastic = Material.from_parameters({"youngs_modulus": 2.1e11, "poisson_ratio": 0.3, "hardness": math.inf})
+    finite = Material.from_parameters({"youngs_modulus": 2.1e11, "poisson_ratio": 0.3, "hardness": 9.94e8})
+    radius = np.array([2e-6, 5e-6, 1e-5, 1e-5])
+    delta_c = critical_interference(radius, finite)
+    delta = np.array([0.5, 10.0, 300.0, -1.0]) * delta_c  # elastic, EP1, plastic, not touching
+    got = kogut_etsion(delta, radius, elastic)
+    e_star, depth = elastic.effective_modulus, np.maximum(delta, 0.0)
+    np.testing.assert_allclose(got.load, 4.0 / 3.0 * e_star * np.sqrt(radius) * depth**1.5, rtol=1e-14)
+    np.testing.assert_allclose(got.stiffness, 2.0 * e_star * np.sqrt(radius * depth), rtol=1e-14)
+    np.testing.assert_allclose(got.area, np.pi * radius * depth, rtol=1e-14)
+    assert list(got.regime) == [REGIME_ELASTIC] * 3 + [REGIME_NONE]
+    # below the finite-H yield point both laws are the same Hertz contact
+    below = kogut_etsion(delta[:1], radius[:1], finite)
+    np.testing.assert_allclose(got.load[:1], below.load, rtol=1e-12)
+    assert kogut_etsion(delta[2:3], radius[2:3], finite).load[0] < 0.5 * got.load[2]  # H caps the pressure
+    with pytest.raises(ConfigError, match="hardness"):
+        Material.from_parameters({"youngs_modulus": 2.1e11, "poisson_ratio": 0.3, "hardness": float("nan")})

@@ -25,7 +25,7 @@ import pandas as pd
 import xarray as xr
 
 # outputs of optional extras (their presence depends on what is installed)
-OPTIONAL = ("_bem.nc", "bem_comparison.csv")
+OPTIONAL = ("_bem.nc", "_bem_elastic.nc", "bem_comparison.csv")
 
 
 def _numbers(values: np.ndarray) -> dict:

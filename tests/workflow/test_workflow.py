@@ -75,8 +75,12 @@ def test_bem_cross_check_curves_comparison_and_figure(completed_run):
         assert bem["stiffness"].values[-1] > 0
         assert not (completed_run / f"results/contact/{name}/seed1_bem.nc").exists()
     assert not (completed_run / "results/contact/grade5/seed0_bem.nc").exists()
+        elastic = xr.open_dataset(completed_run / f"results/contact/{name}/seed0_bem_elastic.nc")
+        assert elastic.attrs["plasticity"] == 0 and elastic.sizes["contact_level"] == config["contact"]["levels"]
     table = pd.read_csv(completed_run / "results/validation/bem_comparison.csv")
     assert set(table["surface"]) == set(config["bem"]["surfaces"])
+    assert set(table["hardness"]) == {"default", "elastic"}
+    assert set(table.loc[table["hardness"] == "elastic", "model"]) == {"proposed"}
     assert set(table["model"]) == {"proposed", "traditional"}
     assert np.all(np.isfinite(table.loc[table["model"] == "proposed", "mean_relative_difference"]))
     np.testing.assert_allclose(table["load_high_N"], 10 * table["load_low_N"], rtol=1e-9)
@@ -133,7 +137,8 @@ def test_changing_one_grade_reruns_only_that_grade(completed_run, tmp_path):
     from roughgear.contact.bem import bem_available
 
     if bem_available():  # the BEM cross-check solves grade 6 seed 0 and gathers it
-        expected |= {"results/contact/grade6/seed0_bem.nc", "results/validation/bem_comparison.csv",
+        expected |= {"results/contact/grade6/seed0_bem.nc", "results/contact/grade6/seed0_bem_elastic.nc",
+                     "results/validation/bem_comparison.csv",
                      "results/figures/contact_bem.png"}
     assert planned_outputs(changed.stdout) == expected
 

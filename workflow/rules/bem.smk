@@ -13,6 +13,10 @@ from roughgear.contact.bem import BEM_LIBRARY
 BEM_CASES = [(name, seed) for name in bem_surfaces(CFG) for seed in CFG["bem"]["seeds"]]
 BEM_CURVES = [f"results/contact/{name}/seed{seed}_bem.nc" for name, seed in BEM_CASES]
 BEM_CONTACT = [f"results/contact/{name}/seed{seed}.nc" for name, seed in BEM_CASES]
+# the elastic reference: elastic BEM and the proposed model with H = inf
+BEM_ELASTIC = [
+    f"results/contact/{name}/seed{seed}_bem_elastic.nc" for name, seed in BEM_CASES
+]
 
 if CFG["bem"]["enabled"] == "auto" and not bem_enabled(CFG):
     print(
@@ -45,10 +49,34 @@ if bem_enabled(CFG):
         script:
             "../scripts/contact_bem.py"
 
+    rule contact_bem_elastic:
+        input:
+            surface="results/surfaces/{surface}/seed{seed}.nc",
+            contact="results/contact/{surface}/seed{seed}.nc",
+            asperities="results/asperities/{surface}/seed{seed}.nc",
+            code=script_code("contact_bem_elastic"),
+        output:
+            "results/contact/{surface}/seed{seed}_bem_elastic.nc",
+        log:
+            "logs/contact/{surface}/seed{seed}_bem_elastic.log",
+        benchmark:
+            "benchmarks/jobs/contact/{surface}/seed{seed}_bem_elastic.tsv"
+        conda:
+            "../envs/bem.yaml"
+        threads: 1
+        resources:
+            mem_mb=3000,
+            runtime=30,
+        params:
+            **rule_params("contact_bem_elastic"),
+        script:
+            "../scripts/contact_bem_elastic.py"
+
     rule bem_comparison:
         input:
             bem=BEM_CURVES,
             contact=BEM_CONTACT,
+            elastic=BEM_ELASTIC,
             code=script_code("bem_comparison"),
         output:
             "results/validation/bem_comparison.csv",
@@ -91,7 +119,11 @@ if bem_enabled(CFG):
         script:
             "../scripts/bem_figure.py"
 
-    EXTRA_TARGETS += BEM_CURVES + [
-        "results/validation/bem_comparison.csv",
-        "results/figures/contact_bem.png",
-    ]
+    EXTRA_TARGETS += (
+        BEM_CURVES
+        + BEM_ELASTIC
+        + [
+            "results/validation/bem_comparison.csv",
+            "results/figures/contact_bem.png",
+        ]
+    )
