@@ -74,9 +74,9 @@ def test_bem_cross_check_curves_comparison_and_figure(completed_run):
         assert np.all(np.diff(bem["load"].values) > 0) and np.all(bem["stiffness"].values >= 0)
         assert bem["stiffness"].values[-1] > 0
         assert not (completed_run / f"results/contact/{name}/seed1_bem.nc").exists()
-    assert not (completed_run / "results/contact/grade5/seed0_bem.nc").exists()
         elastic = xr.open_dataset(completed_run / f"results/contact/{name}/seed0_bem_elastic.nc")
         assert elastic.attrs["plasticity"] == 0 and elastic.sizes["contact_level"] == config["contact"]["levels"]
+    assert not (completed_run / "results/contact/grade5/seed0_bem.nc").exists()
     table = pd.read_csv(completed_run / "results/validation/bem_comparison.csv")
     assert set(table["surface"]) == set(config["bem"]["surfaces"])
     assert set(table["hardness"]) == {"default", "elastic"}
