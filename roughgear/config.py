@@ -781,7 +781,9 @@ def surface_parameters(config: Mapping[str, Any], name: str) -> dict[str, Any]:
     """
     defaults = config["surface_defaults"]
     if name in config["surfaces"] and "topography" in config["surfaces"][name]:
-        return _measured_surface_parameters(config["surfaces"][name], defaults)
+        from roughgear.io import data_file_limit
+
+        return _measured_surface_parameters(config["surfaces"][name], defaults, data_file_limit(config))
     if name in config["surfaces"]:
         own = config["surfaces"][name]
         params = {key: own.get(key, defaults[key]) for key in _SURFACE_KEYS}
@@ -814,9 +816,13 @@ def is_measured(config: Mapping[str, Any], name: str) -> bool:
     return "topography" in config["surfaces"].get(name, {})
 
 
-def _measured_surface_parameters(own: Mapping[str, Any], defaults: Mapping[str, Any]) -> dict[str, Any]:
+def _measured_surface_parameters(own: Mapping[str, Any], defaults: Mapping[str, Any],
+                                 max_bytes: int) -> dict[str, Any]:
     """Parameters of a measured surface: the file's geometry and fitted D3, G3 (read once)."""
+    from roughgear.io import check_data_file
+
     spec = {key: own["topography"].get(key) for key in sorted(own["topography"])}
+    check_data_file(spec["file"], "topography file", max_bytes)
     grid_points = int(own.get("grid_points", defaults["grid_points"]))
     scan = _read_measured(json.dumps(spec, sort_keys=True), grid_points, *_file_stamp(spec["file"]))
     params = {key: defaults[key] for key in _SURFACE_KEYS}
@@ -927,7 +933,7 @@ def workflow_config(config: Mapping[str, Any], *, configfile_given: bool,
     DataError
         For a data file that cannot be used.
     """
-    from roughgear.io import read_measured_stiffness
+    from roughgear.io import data_file_limit, read_measured_stiffness
     from roughgear.vibration import check_measured_vibration
 
     for path in configfiles if configfile_given else ():
@@ -937,6 +943,6 @@ def workflow_config(config: Mapping[str, Any], *, configfile_given: bool,
     checked = validate_config(raw, load_schema(schema_path))
     for case in checked["specimens"]["cases"].values():
         if case.get("measured_stiffness"):
-            read_measured_stiffness(case["measured_stiffness"])
+            read_measured_stiffness(case["measured_stiffness"], max_bytes=data_file_limit(checked))
     check_measured_vibration(checked)
     return checked

@@ -35,7 +35,14 @@ __all__ = [
     "provenance_attributes",
     "check_finite",
     "read_measured_stiffness",
+    "check_data_file",
+    "data_file_limit",
+    "DEFAULT_MAX_DATA_BYTES",
 ]
+
+#: Largest data file (measured stiffness, vibration record, topography) read before any job;
+#: the config's ``data_files.max_megabytes`` sets it.
+DEFAULT_MAX_DATA_BYTES = 512 * 2**20
 
 
 def atomic_path(path: str | Path, write: Callable[[str], None]) -> None:
@@ -168,7 +175,43 @@ def check_finite(dataset: xr.Dataset, where: str) -> None:
 MEASURED_STIFFNESS_COLUMNS = ("load_N", "stiffness_N_per_m")
 
 
-def read_measured_stiffness(path: str | Path) -> pd.DataFrame:
+def check_data_file(path: str | Path, what: str, max_bytes: int = DEFAULT_MAX_DATA_BYTES) -> Path:
+    """Refuse a data file before reading a byte of it: missing, not a regular file (a
+    directory, a FIFO that would block the read, a device such as /dev/zero that never
+    ends) or larger than ``max_bytes``.
+
+    Raises
+    ------
+    DataError
+        One line naming the file, what it is and what is allowed.
+    """
+    import stat
+
+    try:
+        info = os.stat(path)  # follows a symbolic link to what it names
+    except FileNotFoundError as exc:
+        raise DataError(f"{what} {str(path)!r}: no such file (it does not exist)") from exc
+    except OSError as exc:
+        raise DataError(f"{what} {str(path)!r}: cannot be read ({exc.strerror})") from exc
+    if not stat.S_ISREG(info.st_mode):
+        kind = ("a directory" if stat.S_ISDIR(info.st_mode) else "a FIFO" if stat.S_ISFIFO(info.st_mode)
+                else "a character device" if stat.S_ISCHR(info.st_mode)
+                else "a block device" if stat.S_ISBLK(info.st_mode)
+                else "a socket" if stat.S_ISSOCK(info.st_mode) else "not a regular file")
+        raise DataError(f"{what} {str(path)!r}: is {kind}; allowed: a regular file")
+    if info.st_size > max_bytes:
+        raise DataError(f"{what} {str(path)!r}: {info.st_size} bytes ({info.st_size / 2**20:.4g} MiB); "
+                        f"allowed: at most {max_bytes} bytes (config data_files.max_megabytes)")
+    return Path(path)
+
+
+def data_file_limit(config: Mapping[str, Any]) -> int:
+    """Largest data file in bytes: the config's ``data_files.max_megabytes`` (or the default)."""
+    megabytes = (config.get("data_files") or {}).get("max_megabytes")
+    return DEFAULT_MAX_DATA_BYTES if megabytes is None else int(float(megabytes) * 2**20)
+
+
+def read_measured_stiffness(path: str | Path, max_bytes: int = DEFAULT_MAX_DATA_BYTES) -> pd.DataFrame:
     """Read a CSV of measured (load, contact stiffness) points of one specimen.
 
     Format: a header line with the columns ``load_N`` (normal load, N) and
@@ -182,6 +225,7 @@ def read_measured_stiffness(path: str | Path) -> pd.DataFrame:
     """
     import pandas as pd
 
+    check_data_file(path, "measured stiffness file", max_bytes)
     try:
         frame = pd.read_csv(path, comment="#", skipinitialspace=True)
     except FileNotFoundError as exc:

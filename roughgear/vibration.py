@@ -86,7 +86,8 @@ class MeasuredRecord:
 
 def read_measured_vibration(path: str | Path, mesh_frequency: float | None = None,
                             n_harmonics: int | None = None,
-                            min_periods: int = MIN_MESH_PERIODS) -> MeasuredRecord:
+                            min_periods: int = MIN_MESH_PERIODS,
+                            max_bytes: int | None = None) -> MeasuredRecord:
     """Read and check a CSV of measured acceleration (format in the module docstring).
 
     Parameters
@@ -101,6 +102,9 @@ def read_measured_vibration(path: str | Path, mesh_frequency: float | None = Non
         n_harmonics f_m must lie below the Nyquist frequency rate / 2.
     min_periods : int
         Fewest whole mesh periods required. Default :data:`MIN_MESH_PERIODS`.
+    max_bytes : int, optional
+        Largest file read (:func:`roughgear.io.check_data_file`); default
+        :data:`roughgear.io.DEFAULT_MAX_DATA_BYTES`.
 
     Returns
     -------
@@ -116,6 +120,9 @@ def read_measured_vibration(path: str | Path, mesh_frequency: float | None = Non
     """
     import pandas as pd  # here: the config check runs at every Snakefile parse
 
+    from roughgear.io import DEFAULT_MAX_DATA_BYTES, check_data_file
+
+    check_data_file(path, "measured vibration file", DEFAULT_MAX_DATA_BYTES if max_bytes is None else max_bytes)
     name = str(path)
     try:
         frame = pd.read_csv(path, comment="#", skipinitialspace=True, dtype=str, keep_default_na=False)
@@ -249,8 +256,11 @@ def check_measured_vibration(config: Mapping[str, Any]) -> None:
     DataError
         From :func:`read_measured_vibration`, for the first bad file.
     """
+    from roughgear.io import data_file_limit
+
     teeth = int(config["gear"]["teeth_driving"])
     for point, grade_files in measured_vibration_files(config).items():
         f_m = float(_mesh_frequency(teeth, float(config["operating_points"][point]["speed_rpm"])))
         for path in sorted(set(grade_files.values())):
-            read_measured_vibration(path, f_m, int(config["dynamics"]["harmonics"]))
+            read_measured_vibration(path, f_m, int(config["dynamics"]["harmonics"]),
+                                    max_bytes=data_file_limit(config))

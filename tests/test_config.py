@@ -431,6 +431,54 @@ REFUSALS += [
     _bad_key("base_seed", ["base_seed"], 10**40),
     _bad_key("base_seed", ["base_seed"], 1000.5),
 ]
+
+
+def _special_stiffness_file(kind: str) -> Callable[[Path], dict]:
+    """A specimen whose measured-stiffness 'file' is a directory, a FIFO, /dev/zero or a
+    regular file above a 1 KiB limit: each refused before a byte is read (a FIFO would block
+    the read, /dev/zero never ends)."""
+    import os
+
+    def build(workdir: Path) -> dict:
+        path = workdir / "measured.csv"
+        if kind == "directory":
+            path.mkdir()
+        elif kind == "fifo":
+            os.mkfifo(path)
+        elif kind == "large":
+            path.write_text("load_N,stiffness_N_per_m\n" + "100,2e8\n" * 300)
+        study = yaml.safe_load(TEST_CONFIG.read_text())
+        study["specimens"]["cases"] = {"grinding": {"fractal_dimension_profile": 1.4058,
+                                                    "fractal_roughness_profile": 2.2826e-10,
+                                                    "measured_stiffness": "/dev/zero" if kind == "device" else "measured.csv"}}
+        if kind == "large":
+            study["data_files"] = {"max_megabytes": 0.001}
+        return study
+
+    return build
+
+
+REFUSALS += [
+    # data files: a regular file within the size limit, checked before any read
+    Refusal("measured_stiffness: a directory", _special_stiffness_file("directory"),
+            "roughgear data error: measured stiffness file 'measured.csv': is a directory; allowed: a regular file"),
+    Refusal("measured_stiffness: a FIFO", _special_stiffness_file("fifo"),
+            "roughgear data error: measured stiffness file 'measured.csv': is a FIFO"),
+    Refusal("measured_stiffness: /dev/zero", _special_stiffness_file("device"),
+            "roughgear data error: measured stiffness file '/dev/zero': is a character device"),
+    Refusal("measured_stiffness: above data_files.max_megabytes", _special_stiffness_file("large"),
+            "roughgear data error: measured stiffness file 'measured.csv':", "allowed: at most 1048 bytes"),
+    Refusal("topography: a directory", lambda workdir: (
+        (workdir / "data" / "scan.x3p").mkdir(parents=True),
+        {**yaml.safe_load(TEST_CONFIG.read_text()),
+         "surfaces": {**yaml.safe_load(TEST_CONFIG.read_text())["surfaces"],
+                      "scan": {"topography": {"file": "data/scan.x3p"}, "grid_points": 128}}})[1],
+        "roughgear data error: topography file 'data/scan.x3p': is a directory"),
+    Refusal("measured_vibration: a FIFO", lambda workdir: (
+        __import__("os").mkfifo(workdir / "measured_vibration.csv"),
+        {**yaml.safe_load(TEST_CONFIG.read_text()), "validation": {"measured_vibration": {"op1": "measured_vibration.csv"}}})[1],
+        "roughgear data error: measured vibration file 'measured_vibration.csv': is a FIFO"),
+]
 REFUSALS_BY_ID = {case.id: case for case in REFUSALS}
 assert len(REFUSALS_BY_ID) == len(REFUSALS), "two refusal cases share an id"
 

@@ -67,6 +67,7 @@ EXPECTED: list[tuple[str, set[str]]] = [
     ("sensitivity.num_resamples", {"sobol"}),
     ("sensitivity.conf_level", {"sobol"}),
     ("sensitivity.*", {"sensitivity_samples", "sobol"}),
+    ("data_files.max_megabytes", set()),  # a check before any job, no job's input
     ("bem.enabled", set()),  # whether the BEM rules exist
     ("bem.surfaces", {"bem_figure"}),
     ("bem.seeds", {"bem_figure"}),

@@ -249,5 +249,5 @@ def test_a_surface_with_fewer_seeds_uses_only_its_own(tmp_path):
 
 
 def test_a_directory_instead_of_a_record_is_a_data_error(tmp_path):
-    with pytest.raises(DataError, match="cannot be read"):
+    with pytest.raises(DataError, match="is a directory; allowed: a regular file"):
         read_measured_vibration(tmp_path, F_M, 5)

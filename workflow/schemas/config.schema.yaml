@@ -164,6 +164,14 @@ properties:
     default: 20240615
     description: "entropy of the random phases; realisation s uses SeedSequence(base_seed, spawn_key=(s,)); 0 to 2^63-1 (a netCDF attribute of every file)"
 
+  data_files:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: "checks made on every data file (measured stiffness, vibration records, topographies) before it is read"
+    properties:
+      max_megabytes: {type: number, exclusiveMinimum: 0, maximum: 1.0e6, default: 512, description: "largest data file read, MiB (a regular file only: no directory, FIFO or device)"}
+
   surface_defaults:
     description: "surface parameters shared by every named surface unless it overrides them"
     allOf: [{$ref: "#/$defs/surface_parameters"}]
