@@ -9,9 +9,11 @@ half-written file. Every netCDF variable and coordinate carries ``units`` and
 
 from __future__ import annotations
 
+import errno
 import glob
 import json
 import os
+import shutil
 import tempfile
 from collections.abc import Callable, Mapping
 from pathlib import Path
@@ -63,10 +65,33 @@ def atomic_path(path: str | Path, write: Callable[[str], None]) -> None:
         write(tmp)
         os.chmod(tmp, 0o644)  # mkstemp creates 0600; results are meant to be shared
         os.replace(tmp, target)
-    except BaseException:
+    except BaseException as error:
         if os.path.exists(tmp):
             os.unlink(tmp)
+        full = _disk_full(error, target.parent)
+        if full is not None:
+            raise OSError(errno.ENOSPC, f"no space left on device writing {target} ({full})") from error
         raise
+
+
+#: Free space below which a failed write is reported as a full disk (the netCDF and HDF5
+#: libraries report a full disk as "Permission denied" or "HDF error", SQLite as "disk is full")
+_FULL_DISK_BYTES = 16 * 2**20
+
+
+def _disk_full(error: BaseException, directory: Path) -> str | None:
+    """Why a failed write is a full disk (ENOSPC, or almost no space left), else None."""
+    if isinstance(error, OSError) and error.errno in (errno.ENOSPC, errno.EDQUOT):
+        return os.strerror(error.errno)
+    if not isinstance(error, Exception):
+        return None  # KeyboardInterrupt, SystemExit: not the disk
+    try:
+        free = shutil.disk_usage(directory).free
+    except OSError:
+        return None
+    if free < _FULL_DISK_BYTES:
+        return f"{free} bytes free in {directory}; the writer said: {type(error).__name__}: {error}"
+    return None
 
 
 def provenance_attributes(title: str, parameters: Mapping[str, Any] | None = None) -> dict[str, Any]:

@@ -83,3 +83,42 @@ def test_a_stale_sqlite_journal_beside_a_temporary_file_is_swept(tmp_path):
         (tmp_path / f".roughgear.sqlite.x1y2{suffix}").write_text("stale")
     database.write_database({"surfaces": database.empty_table("surfaces")}, tmp_path / "roughgear.sqlite")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["roughgear.sqlite"]
+
+
+@pytest.mark.parametrize("raised", ["ENOSPC", "misleading"])
+def test_a_full_disk_is_reported_as_one_naming_the_file(tmp_path, monkeypatch, raised):
+    """A write that fails on a full disk says so and names the file, whether the writer
+    raised ENOSPC itself or, as netCDF/HDF5 do, something misleading ("Permission denied")
+    while the disk has no space left; nothing half-written stays."""
+    import errno
+    import shutil
+    from collections import namedtuple
+
+    from roughgear import io
+
+    usage = namedtuple("usage", "total used free")
+    monkeypatch.setattr(shutil, "disk_usage", lambda path: usage(10**9, 10**9, 4096))
+
+    def write(tmp):
+        with open(tmp, "w") as handle:
+            handle.write("half")
+        if raised == "ENOSPC":
+            raise OSError(errno.ENOSPC, "No space left on device")
+        raise PermissionError(13, "Permission denied")
+
+    target = tmp_path / "results" / "table.csv"
+    with pytest.raises(OSError) as failed:
+        io.atomic_path(target, write)
+    assert failed.value.errno == errno.ENOSPC
+    assert str(failed.value).startswith("[Errno 28] no space left on device writing " + str(target))
+    assert list(target.parent.iterdir()) == []
+
+
+def test_a_failed_write_with_space_left_keeps_its_own_error(tmp_path):
+    from roughgear import io
+
+    def write(tmp):
+        raise PermissionError(13, "Permission denied")
+
+    with pytest.raises(PermissionError):
+        io.atomic_path(tmp_path / "table.csv", write)
