@@ -25,6 +25,8 @@ settings come from one config slice (:func:`roughgear.slices.chain_slice`).
 
 from __future__ import annotations
 
+import logging
+import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -40,6 +42,8 @@ from roughgear.dynamics import DynamicResult, PairForceTable
 from roughgear.dynamics.run import operating_point
 from roughgear.dynamics.signals import RecordMetrics
 from roughgear.gear.geometry import GearGeometry, GearPair, gear_geometry
+
+_LOG = logging.getLogger(__name__)
 
 __all__ = [
     "ChainSettings",
@@ -300,7 +304,10 @@ def map_part(settings: ChainSettings, *, dimension: float, roughness: Sequence[f
     trace_g = np.full((n_g, n_trace), np.nan)
     trace_base = np.full(n_trace, np.nan)
     model = settings.dynamics["contact_model"]
+    start = time.perf_counter()
     for j, g in enumerate(roughness):
+        if j:
+            _progress(f"map D = {dimension:g} seed {seed}, G values", j, n_g, 1, start)
         spec = settings.spec(dimension, g)
         catalogue = catalogue0.scaled((g / roughness[0]) ** (dimension - 2.0))
         tables = point_tables(catalogue, spec, settings, model)
@@ -325,6 +332,7 @@ def map_part(settings: ChainSettings, *, dimension: float, roughness: Sequence[f
                     sweeps[axis][m][i, j] = getattr(sweep_metrics, m)
                 if j == base_g and is_base_dimension:
                     traces[axis][i] = _trace(out, n_trace)
+    _progress(f"map D = {dimension:g} seed {seed}, G values", n_g, n_g, 1, start)
     return MapPart(at_base=at_base, torque_sweep=sweeps["torque"], speed_sweep=sweeps["speed"],
                    trace_base=trace_base, trace_torque=traces["torque"],
                    trace_speed=traces["speed"], trace_roughness=trace_g,
@@ -353,10 +361,21 @@ def evaluate_rows(settings: ChainSettings, *, torque: Sequence[float], speed_rpm
     """
     n = len(torque)
     out = {"max_mesh_stiffness": np.empty(n), "rms_acceleration": np.empty(n)}
+    start, every = time.perf_counter(), max(1, n // 10)
     for i in range(n):
         metrics = point(settings, fractal_dimension=fractal_dimension[i],
                         fractal_roughness=fractal_roughness[i], torque=torque[i],
                         speed_rpm=speed_rpm[i], seed=seed).metrics
         out["max_mesh_stiffness"][i] = metrics.max_mesh_stiffness
         out["rms_acceleration"][i] = metrics.rms_acceleration
+        _progress("model runs", i + 1, n, every, start)
     return out
+
+
+def _progress(what: str, done: int, total: int, every: int, start: float) -> None:
+    """Log ``done`` of ``total`` at every ``every``-th and at the last, with the time left."""
+    if done % every and done != total:
+        return
+    elapsed = time.perf_counter() - start
+    _LOG.info("%s: %d of %d done, %d left (%.1f s so far, about %.0f s to go)", what, done, total,
+              total - done, elapsed, elapsed / done * (total - done))

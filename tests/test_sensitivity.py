@@ -192,7 +192,8 @@ def test_database_table_has_one_row_per_method_output_parameter_index():
     assert len(sensitivity_indices_table(None)) == 0
 
 
-def test_model_run_of_a_sample_equals_the_maps_stage_at_a_grid_point():
+def test_model_run_of_a_sample_equals_the_maps_stage_at_a_grid_point(caplog):
+    caplog.set_level("INFO", logger="roughgear.chain")
     config = load_config(ROOT / "config" / "test" / "config.yaml")
     params = slices.rule_slice("map_part", config)["maps"]
     maps = params.pop("maps")
@@ -209,6 +210,12 @@ def test_model_run_of_a_sample_equals_the_maps_stage_at_a_grid_point():
     # the same numbers up to the rounding of z ~ G^(D-2)
     assert out["max_mesh_stiffness"][0] == pytest.approx(float(at_base["max_mesh_stiffness"]), rel=1e-6)
     assert out["rms_acceleration"][0] == pytest.approx(float(at_base["rms_acceleration"]), rel=1e-6)
+    # both long loops say how far they are (the job log and the console)
+    progress = [r.getMessage() for r in caplog.records if r.name == "roughgear.chain"]
+    assert any(m.startswith("model runs: 1 of 1 done, 0 left") for m in progress), progress
+    n_g = len(maps["fractal_roughness"])
+    assert any(m.startswith(f"map D = {base['fractal_dimension']:g} seed 0, G values: {n_g} of {n_g} done")
+               for m in progress), progress
 
 
 def with_sensitivity(path, value):
