@@ -21,6 +21,7 @@ import functools
 import json
 import math
 import re
+import reprlib
 from collections.abc import Iterator, Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -192,6 +193,22 @@ def _key_path(parts: Iterator[Any] | list[Any]) -> str:
     return text
 
 
+# values in messages: a long list, mapping or string is shown cut (an alias bomb in an allowed
+# key made a 226 MB "one-line" message)
+_SHORT = reprlib.Repr()
+_SHORT.maxstring, _SHORT.maxother, _SHORT.maxlist, _SHORT.maxdict, _SHORT.maxlevel = 60, 60, 8, 4, 2
+#: Longest config error message, characters.
+MAX_MESSAGE = 600
+
+
+def _shown(value: Any) -> str:
+    return _SHORT.repr(value)
+
+
+def _cut(message: str) -> str:
+    return message if len(message) <= MAX_MESSAGE else f"{message[:MAX_MESSAGE - 3]}..."
+
+
 def _allowed(error: jsonschema.ValidationError) -> str:
     """Human wording of what the failing schema keyword allows."""
     kind, limit = error.validator, error.validator_value
@@ -212,7 +229,7 @@ def _allowed(error: jsonschema.ValidationError) -> str:
     elif kind == "pattern":
         wording = f"must match {limit!r}"
     if wording is None:
-        wording = error.message
+        wording = _cut(error.message)
     return f"{wording} ({description})" if description else wording
 
 
@@ -237,7 +254,7 @@ def _format_error(error: jsonschema.ValidationError, root: Mapping[str, Any]) ->
         shown = repr(error.instance) if len(str(error.instance)) <= 40 else f"{str(error.instance)[:37]!r}..."
         return (f"{_key_path(path + [error.instance])}: the name {shown} ({len(str(error.instance))} "
                 f"characters) {_allowed(error)}")
-    return f"{_key_path(path)} = {error.instance!r}: {_allowed(error)}"
+    return f"{_key_path(path)} = {_shown(error.instance)}: {_allowed(error)}"
 
 
 def _branch(value: Any, schema: Mapping[str, Any], root: Mapping[str, Any]) -> Mapping[str, Any]:
@@ -358,7 +375,7 @@ def validate_config(config: Mapping[str, Any], schema: Mapping[str, Any] | None 
     specific = [e for e in errors if e.validator != "unevaluatedProperties"]
     if errors:
         best = jsonschema.exceptions.best_match(specific or errors)
-        raise ConfigError(_format_error(best, schema))
+        raise ConfigError(_cut(_format_error(best, schema)))
     user_surface_defaults = data.get("surface_defaults", {})
     data = _coerce_numbers(_fill_defaults(data, schema, schema), schema, schema)
     data["surface_defaults"] = {

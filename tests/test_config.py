@@ -581,3 +581,17 @@ def test_the_schema_s_stability_limit_is_the_integrator_s():
 
     schema = load_schema(SCHEMA)
     assert schema["properties"]["dynamics"]["properties"]["stability_factor"]["maximum"] == limits.MAX_STABILITY_FACTOR
+
+
+@pytest.mark.parametrize("path, value", [
+    (["maps", "torque"], [[1.0] * 1000] * 1000),  # what an alias bomb in an allowed key expands to
+    (["dynamics", "vertical_axis"], "z" * 100000),
+    (["surfaces", "grade5", "fractal_dimension"], {f"k{i}": i for i in range(10000)}),
+])
+def test_a_huge_value_gives_a_short_one_line_message(path, value):
+    study = _override(path, value)(Path("."))
+    with pytest.raises(ConfigError) as refused:
+        validate_config(study)
+    message = str(refused.value)
+    assert "\n" not in message and len(message) <= 600, (len(message), message[:200])
+    assert message.startswith("config." + ".".join(path[:2]))
