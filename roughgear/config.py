@@ -181,15 +181,14 @@ def _parsed_schema(path: str, mtime_ns: int, size: int) -> dict[str, Any]:
 
 
 def _key_path(parts: Iterator[Any] | list[Any]) -> str:
-    """``config.a.b[2]``; a key that is not a plain name is shown as its repr, cut to 40
-    characters, so that the message stays one readable line."""
+    """``config.a.b[2]``; a key that is not a plain name is shown as its cut repr
+    (:func:`_shown`), so that the message stays one readable line."""
     text = "config"
     for part in parts:
         if isinstance(part, int):
             text += f"[{part}]"
         else:
-            shown = str(part) if re.fullmatch(r"[A-Za-z0-9_]{1,64}", str(part)) else repr(part)
-            text += "." + (shown if len(shown) <= 40 else f"{shown[:37]}...")
+            text += "." + (str(part) if re.fullmatch(r"[A-Za-z0-9_]{1,64}", str(part)) else _shown(part))
     return text
 
 
@@ -251,8 +250,7 @@ def _format_error(error: jsonschema.ValidationError, root: Mapping[str, Any]) ->
         missing = error.message.split("'")[1] if "'" in error.message else error.message
         return f"{_key_path(path + [missing])}: required key is missing"
     if "propertyNames" in error.schema_path:
-        shown = repr(error.instance) if len(str(error.instance)) <= 40 else f"{str(error.instance)[:37]!r}..."
-        return (f"{_key_path(path + [error.instance])}: the name {shown} ({len(str(error.instance))} "
+        return (f"{_key_path(path + [error.instance])}: the name {_shown(error.instance)} ({len(str(error.instance))} "
                 f"characters) {_allowed(error)}")
     return f"{_key_path(path)} = {_shown(error.instance)}: {_allowed(error)}"
 
@@ -535,41 +533,47 @@ def _check_dynamics_runs(config: Mapping[str, Any]) -> None:
     beyond the Nyquist frequency of the output, more output samples or (as a lower bound,
     before the stability cap) more RK4 steps than :mod:`roughgear.dynamics.limits` allows."""
     from roughgear.dynamics import limits
-    from roughgear.gear.geometry import hunting_period
+    from roughgear.gear.geometry import hunting_period, mesh_frequency
 
     dynamics = config["dynamics"]
     rate, harmonics = float(dynamics["output_rate"]), int(dynamics["harmonics"])
     teeth = int(config["gear"]["teeth_driving"])
-    periods = int(dynamics["max_discard_periods"]) + int(dynamics["record_periods"])
     hunting = hunting_period(teeth, int(config["gear"]["teeth_driven"])) * int(config["deviations"]["hunting_periods"])
+    # RK4 steps, a lower bound before the stability cap: the paper's records, and the
+    # variants' hunting records when the config has variants
+    recorded = [("record_periods", int(dynamics["record_periods"]))]
+    if config["variants"]:
+        recorded.append((f"the variants' {hunting} mesh periods", hunting))
+    for what, record in recorded:
+        periods = int(dynamics["max_discard_periods"]) + record
+        steps = periods * int(dynamics["steps_per_mesh_period"])
+        if steps > limits.MAX_STEPS:
+            raise ConfigError(
+                f"config.dynamics.steps_per_mesh_period = {dynamics['steps_per_mesh_period']} x "
+                f"{periods} mesh periods (max_discard_periods + {what}) = {steps} RK4 steps; "
+                f"allowed: at most {limits.MAX_STEPS}")
     for where, speed in _dynamics_speeds(config):
-        f_m = teeth * speed / 60.0
-        if harmonics * f_m >= 0.5 * rate:
+        f_m = float(mesh_frequency(teeth, speed))
+        if not limits.below_nyquist(harmonics, f_m, rate):
             raise ConfigError(
                 f"config.dynamics.harmonics = {harmonics}: harmonic {harmonics} of the mesh frequency "
                 f"{f_m:.6g} Hz at {where} = {speed:g} reaches the Nyquist frequency {0.5 * rate:g} Hz of "
                 f"config.dynamics.output_rate = {rate:g}; allowed: harmonics < {0.5 * rate / f_m:.4g} at "
                 f"that speed, or output_rate > {2.0 * harmonics * f_m:.6g} Hz")
-        samples = math.ceil(int(dynamics["record_periods"]) * rate / f_m - 1e-9)
+        samples = limits.output_samples(int(dynamics["record_periods"]), rate, f_m)
         if samples > limits.MAX_OUTPUT_SAMPLES:
             raise ConfigError(
                 f"{where} = {speed:g}: config.dynamics.record_periods = {dynamics['record_periods']} at "
                 f"output_rate = {rate:g} Hz gives {samples} samples; allowed: at most "
                 f"{limits.MAX_OUTPUT_SAMPLES} (a higher speed, fewer periods or a lower rate)")
         if config["variants"] and where.startswith("config.operating_points"):
-            hunting_samples = hunting * math.ceil(rate / f_m - 1e-9)
+            hunting_samples = hunting * limits.samples_per_period(rate, f_m)
             if hunting_samples > limits.MAX_OUTPUT_SAMPLES:
                 raise ConfigError(
                     f"{where} = {speed:g}: the model variants record config.deviations.hunting_periods = "
                     f"{config['deviations']['hunting_periods']} hunting periods ({hunting} mesh periods), "
                     f"{hunting_samples} samples at output_rate = {rate:g} Hz; allowed: at most "
                     f"{limits.MAX_OUTPUT_SAMPLES} (a higher speed, a lower rate or no variants)")
-        steps = periods * int(dynamics["steps_per_mesh_period"])
-        if steps > limits.MAX_STEPS:
-            raise ConfigError(
-                f"config.dynamics.steps_per_mesh_period = {dynamics['steps_per_mesh_period']} x "
-                f"{periods} mesh periods (max_discard_periods + record_periods) = {steps} RK4 steps; "
-                f"allowed: at most {limits.MAX_STEPS}")
 
 
 # keys of a variant that choose its rough contact (not allowed beside contact_of)

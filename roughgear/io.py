@@ -56,9 +56,8 @@ def atomic_path(path: str | Path, write: Callable[[str], None]) -> None:
     target.parent.mkdir(parents=True, exist_ok=True)
     # a killed earlier attempt may have left its temporary file behind, and a writer that
     # keeps a journal beside it (SQLite's -journal, -wal, -shm) that too
-    for pattern in (".tmp", ".tmp-journal", ".tmp-wal", ".tmp-shm"):
-        for stale in target.parent.glob(f".{glob.escape(target.name)}.*{pattern}"):
-            stale.unlink(missing_ok=True)
+    for stale in target.parent.glob(f".{glob.escape(target.name)}.*.tmp*"):
+        stale.unlink(missing_ok=True)
     handle, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
     os.close(handle)
     try:

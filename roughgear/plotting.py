@@ -6,6 +6,7 @@ figure numbers follow the paper.
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -194,7 +195,7 @@ def mesh_cycle_figure(quasi_static: Mapping[str, xr.Dataset], path: str | Path,
                         label=f"paper, {torque:g} N m")
                 ax.plot(roll, mesh.sel(contact_model="hertz", torque=torque).values, ":", color=colour,
                         label="smooth Hertz" if torque == torques[-1] else None)
-                for style, (variant, tables) in zip(styles, variants.items()):
+                for style, (variant, tables) in zip(itertools.cycle(styles), variants.items()):
                     if name in tables:
                         other = tables[name]["mesh_stiffness_mean"].sel(contact_model="proposed", torque=torque)
                         ax.plot(roll, other.values, linestyle=style, color=colour,
@@ -267,7 +268,7 @@ def rms_figure(summary: xr.Dataset, points: Sequence[str], along: str, path: str
         mean, sd = values.mean("seed").values, values.std("seed").values
         line = ax.errorbar(x, mean, yerr=sd, marker="o", capsize=3, label=f"{name} (paper)")
         colours[str(name)] = line[0].get_color()
-    for style, (variant, other) in zip(_VARIANT_STYLES, (variants or {}).items()):
+    for style, (variant, other) in zip(itertools.cycle(_VARIANT_STYLES), (variants or {}).items()):
         for name in other["surface"].values:
             values = other["rms_acceleration"].sel(surface=name, operating_point=list(points))
             mean, sd = values.mean("seed").values, values.std("seed").values

@@ -32,6 +32,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from roughgear.dynamics import limits
 from roughgear.errors import DataError
 from roughgear.gear.geometry import mesh_frequency as _mesh_frequency
 
@@ -169,7 +170,7 @@ def read_measured_vibration(path: str | Path, mesh_frequency: float | None = Non
             raise DataError(f"{name}: {time.size} samples at {rate:.6g} Hz span {periods:.3g} mesh periods at "
                             f"f_m = {f_m:.6g} Hz; at least {min_periods} whole mesh periods "
                             f"({math.ceil(min_periods * rate / f_m)} samples) are required")
-        if n_harmonics is not None and n_harmonics * f_m >= 0.5 * rate:
+        if n_harmonics is not None and not limits.below_nyquist(n_harmonics, f_m, rate):
             raise DataError(f"{name}: sampling rate {rate:.6g} Hz puts harmonic {n_harmonics} of f_m = {f_m:.6g} Hz "
                             f"at or above the Nyquist frequency {0.5 * rate:.6g} Hz; a rate above "
                             f"{2 * n_harmonics * f_m:.6g} Hz is required")

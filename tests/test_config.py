@@ -428,6 +428,11 @@ REFUSALS += [
     Refusal("sensitivity bounds corner with Sq beyond the patch",
             _override(["sensitivity", "bounds", "fractal_roughness"], [1.0e-10, 1.0e-3]),
             "roughgear config error: config.sensitivity.bounds (corner): D3 = 2.4 with G3 = 0.001 m"),
+    Refusal("RK4 steps of the variants' hunting records beyond the cap", lambda workdir: {
+        **yaml.safe_load(TEST_CONFIG.read_text()), "deviations": {"hunting_periods": 3},
+        "dynamics": {"steps_per_mesh_period": 100000, "max_discard_periods": 18000}},
+        "roughgear config error: config.dynamics.steps_per_mesh_period = 100000",
+        "(max_discard_periods + the variants' 3570 mesh periods)"),
     _bad_key("base_seed", ["base_seed"], 10**40),
     _bad_key("base_seed", ["base_seed"], 1000.5),
 ]

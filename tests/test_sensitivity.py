@@ -21,7 +21,6 @@ from roughgear.database import sensitivity_indices_table
 from roughgear.errors import ConfigError
 from roughgear.stages.maps import map_part_job
 from roughgear.stages.sensitivity import (
-    batch_count,
     ranking_table,
     samples_job,
     sobol_gather_job,
@@ -109,7 +108,8 @@ def test_fractal_roughness_is_sampled_log_uniformly_within_bounds():
         assert samples[name].min() >= low and samples[name].max() <= high
         assert samples[name].attrs["units"] == {"torque": "N m", "speed": "rpm",
                                                 "fractal_dimension": "1"}[name]
-    assert batch_count(SETTINGS) == -(-(n_sobol + n_morris) // 30) == 4
+    assert sensitivity.batch_count(SETTINGS["base_samples"], SETTINGS["morris"]["trajectories"],
+                                   SETTINGS["batch_size"]) == -(-(n_sobol + n_morris) // 30) == 4
     xr.testing.assert_identical(samples, samples_job(SETTINGS))
 
 

@@ -185,9 +185,9 @@ class Material:
 
     def __post_init__(self) -> None:
         checks.positive_values("material.effective_modulus", self.effective_modulus)
-        if not self.hardness > 0.0:  # math.inf is allowed: an elastic material that never yields
-            raise ConfigError(f"material.hardness = {self.hardness!r} is out of range; allowed: > 0 "
-                              "(inf for a purely elastic contact)")
+        if not (isinstance(self.hardness, float) and self.hardness == math.inf):
+            # any finite H > 0, or math.inf: an elastic material that never yields
+            checks.positive_values("material.hardness", self.hardness)
         checks.poisson_ratio("material.poisson_ratio", self.poisson_ratio)
 
     @property

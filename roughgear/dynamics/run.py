@@ -10,7 +10,6 @@ chain (:mod:`roughgear.chain`) both run an operating point through :func:`operat
 from __future__ import annotations
 
 import logging
-import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -18,6 +17,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from roughgear.dynamics import limits
 from roughgear.dynamics.deviations import PairSeparation, loaded_transmission_error, shaft_order_amplitudes
 from roughgear.dynamics.signals import RecordMetrics, record_metrics
 from roughgear.dynamics.simulation import DynamicResult, StepRule, simulate
@@ -175,7 +175,7 @@ def hunting_operating_point(pair_force: PairForceTable, table_forces: NDArray[np
     z_p, z_g = geometry.driving.teeth, geometry.driven.teeth
     periods = hunting_period(z_p, z_g) * int(deviations["hunting_periods"])
     f_m = float(mesh_frequency(z_p, float(speed_rpm)))
-    n = math.ceil(float(dynamics["output_rate"]) / f_m - 1e-9)
+    n = limits.samples_per_period(float(dynamics["output_rate"]), f_m)
     result, metrics = operating_point(
         pair_force, table_forces, geometry, gear=gear, dynamics=dynamics, torque=torque,
         speed_rpm=speed_rpm, contact_law_limit=contact_law_limit, where=where,

@@ -15,6 +15,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from roughgear import checks
+from roughgear.dynamics import limits
 from roughgear.errors import ConfigError, NumericalError
 
 __all__ = [
@@ -196,7 +197,7 @@ def harmonic_amplitudes(
         n_harmonics < 1
     ):
         raise ConfigError(f"n_harmonics={n_harmonics!r}; allowed: an integer >= 1")
-    if n_harmonics * f_m >= 0.5 * rate:
+    if not limits.below_nyquist(n_harmonics, f_m, rate):
         raise ConfigError(
             f"n_harmonics={n_harmonics} at mesh_frequency={f_m:g} Hz reaches the Nyquist "
             f"frequency {0.5 * rate:g} Hz; allowed: n_harmonics < {0.5 * rate / f_m:.3f}"

@@ -48,11 +48,6 @@ logger = logging.getLogger(__name__)
 #: How the mesh law enters the equations of motion (see :func:`simulate`).
 Coupling = Literal["table", "update"]
 
-# memory and time guards, shared with the config check (roughgear/dynamics/limits.py)
-_MAX_OUTPUT_SAMPLES = limits.MAX_OUTPUT_SAMPLES
-_MAX_STEPS = limits.MAX_STEPS
-
-
 @dataclass(frozen=True)
 class StepRule:
     """Fixed RK4 step: dt = min(T_m / steps_per_mesh_period, stability_factor / f_max).
@@ -437,17 +432,16 @@ def simulate(
     g = system.geometry
     f_m = float(mesh_frequency(g.pair.teeth_driving, speed))
     t_m = 1.0 / f_m
-    n_exact = n_record * rate / f_m
-    n_out = math.ceil(n_exact - 1e-9)
+    n_out = limits.output_samples(n_record, rate, f_m)
     # whole samples per mesh period (the hunting-period records): each period's samples are
     # timed from its start, half a sample off it, so none falls on a pair's entry (10. below)
     per_period = round(rate / f_m)
     if not (per_period >= 1 and abs(rate / f_m - per_period) <= 1e-9 * per_period):
         per_period = 0
-    if n_out > _MAX_OUTPUT_SAMPLES:
+    if n_out > limits.MAX_OUTPUT_SAMPLES:
         raise ConfigError(
             f"mesh_periods_record={n_record} at {speed:g} rpm and output_rate={rate:g} Hz gives "
-            f"{n_out} samples; allowed: at most {_MAX_OUTPUT_SAMPLES} (fewer periods or a lower "
+            f"{n_out} samples; allowed: at most {limits.MAX_OUTPUT_SAMPLES} (fewer periods or a lower "
             "rate)"
         )
 
@@ -459,10 +453,10 @@ def simulate(
     t_exit = _exit_position(g) / mesh_speed
     n1 = max(1, math.ceil(t_exit / dt_target - 1e-9)) if t_exit > 0.0 else 0
     n2 = max(1, math.ceil((t_m - t_exit) / dt_target - 1e-9))
-    if (n1 + n2) * (max_discard + n_record) > _MAX_STEPS:
+    if (n1 + n2) * (max_discard + n_record) > limits.MAX_STEPS:
         raise ConfigError(
             f"speed_rpm={speed:g} needs {n1 + n2} steps per mesh period x "
-            f"{max_discard + n_record} periods; allowed: at most {_MAX_STEPS} steps (fewer "
+            f"{max_discard + n_record} periods; allowed: at most {limits.MAX_STEPS} steps (fewer "
             "periods or a higher speed)"
         )
     grid = _integ.StepGrid(

@@ -166,8 +166,7 @@ def bem_elastic_job(surface_ds: xr.Dataset, contact_ds: xr.Dataset, catalogue: A
     levels_all = np.arange(contact_ds.sizes["level"])
     ds = describe(bem.drop_vars("plastic_area").assign(
         proposed_load=("contact_level", curve.load), proposed_stiffness=("contact_level", curve.stiffness),
-    ).assign_coords(contact_level=("contact_level", levels_all)), "contact_bem_elastic")
-    ds.attrs.update(bem.attrs)
+    ).assign_coords(contact_level=("contact_level", levels_all)), "contact_bem_elastic")  # keeps bem's attrs
     ds.attrs["title"] = (f"elastic FFT-BEM contact curve and proposed model with H = inf of "
                          f"{contact_ds.attrs.get('surface', '')} seed {contact_ds.attrs.get('seed', '')}")
     ds.attrs["hardness"] = math.inf

@@ -24,19 +24,13 @@ from roughgear.chain import ChainSettings, evaluate_rows
 from roughgear.io import check_finite, provenance_attributes
 from roughgear.variables import describe
 
-__all__ = ["samples_job", "batch_job", "sobol_gather_job", "ranking_table", "batch_count"]
+__all__ = ["samples_job", "batch_job", "sobol_gather_job", "ranking_table"]
 
 METHODS = ("sobol", "morris")
 
 
 def _problem(settings: Mapping[str, Any]) -> dict[str, Any]:
     return sensitivity.problem_from_bounds(settings["bounds"])
-
-
-def batch_count(settings: Mapping[str, Any]) -> int:
-    """Number of batch jobs of the config's ``sensitivity`` section (:func:`roughgear.sensitivity.batch_count`)."""
-    return sensitivity.batch_count(settings["base_samples"], settings["morris"]["trajectories"],
-                                   settings["batch_size"])
 
 
 def samples_job(settings: Mapping[str, Any]) -> xr.Dataset:

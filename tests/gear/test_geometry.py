@@ -302,5 +302,5 @@ def test_inverse_involute_recovers_the_angle_as_well_as_scipy_s_brentq(angle):
     # is defined to ~1e-16 / tan(a)^2 only (2e-13 relative at 0.05 rad)
     tolerance = 4e-16 * (1 + math.tan(angle)) / math.tan(angle) ** 2
     assert abs(found - angle) <= tolerance
-    assert abs(found - angle) <= abs(reference - angle) + tolerance
+    assert abs(found - reference) <= tolerance
     assert math.tan(found) - found == pytest.approx(value, rel=1e-14)

@@ -164,7 +164,11 @@ class _BackgroundRun:
         result = json.loads(done.read_text())
         return Path(result.pop("workdir")), KilledRun(**result)
 
-    def stop(self) -> None:
+    def stop(self, interrupted: bool) -> None:
+        """At the end of this process's session: an interrupted session kills the run; else
+        the owner waits for it, since another worker may still be waiting on its result."""
+        if not interrupted and self._thread is not None:
+            self._thread.join(timeout=1800)
         for process in self.processes:
             if process.poll() is None:
                 os.killpg(process.pid, signal.SIGKILL)
@@ -196,13 +200,13 @@ def pytest_collection_finish(session):
         _session_run_handle(session.config._tmp_path_factory)
 
 
-def pytest_sessionfinish(session):
+def pytest_sessionfinish(session, exitstatus):
     if "run" in _BACKGROUND:
-        _BACKGROUND["run"].stop()
+        _BACKGROUND["run"].stop(interrupted=exitstatus == pytest.ExitCode.INTERRUPTED)
 
 
 @pytest.fixture(scope="session")
-def _session_run(tmp_path_factory, compiled_dynamics) -> tuple[Path, KilledRun]:
+def _session_run(tmp_path_factory) -> tuple[Path, KilledRun]:
     return _session_run_handle(tmp_path_factory).wait()
 
 
