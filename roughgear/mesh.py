@@ -28,6 +28,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from functools import cached_property, lru_cache
 from typing import Any, Literal
 
 import numpy as np
@@ -40,7 +41,7 @@ from roughgear.gear.tooth_stiffness import (
     hertz_stiffness_linear,
     pair_compliance,
 )
-from roughgear.interpolate import interp_rows, loglog_points
+from roughgear.interpolate import interp_rows, interp_shared_grid, loglog_points
 
 __all__ = [
     "ContactLaw",
@@ -228,8 +229,8 @@ def pair_law(positions: NDArray[np.float64], linear_compliance: NDArray[np.float
     """
     slice_force = law.force
     c_lin = np.asarray(linear_compliance, dtype=np.float64)
-    k_h = np.broadcast_to(law.stiffness[None, :] * (1.0 if curvature is None else curvature),
-                          (c_lin.size, slice_force.size))
+    # without lambda_c every position has the same contact law: its integral is one row
+    k_h = law.stiffness[None, :] * (1.0 if curvature is None else curvature)
     with np.errstate(divide="ignore"):
         compliance = 1.0 / k_h
     steps = np.diff(slice_force)[None, :] * 0.5 * (compliance[:, 1:] + compliance[:, :-1])
@@ -250,7 +251,8 @@ def pair_law(positions: NDArray[np.float64], linear_compliance: NDArray[np.float
         tangent = np.where(k_h > 0, 1.0 / (c_lin[:, None] + 1.0 / (n_slices * np.maximum(k_h, 1e-300))), 0.0)
     return PairLaw(position=np.asarray(positions, dtype=np.float64), force=force,
                    deflection=deflection, tangent_stiffness=tangent,
-                   contact_stiffness=n_slices * k_h, linear_compliance=c_lin)
+                   contact_stiffness=np.broadcast_to(n_slices * k_h, deflection.shape).copy(),
+                   linear_compliance=c_lin)
 
 
 def pair_force_table(law: PairLaw, deflection_grid: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -504,11 +506,15 @@ class MeshTables:
     pair_force : ndarray, shape (model, position, deflection)
         Pair force at each deflection, N.
     pair_deflection, pair_tangent_stiffness, pair_contact_stiffness : ndarray,
-        shape (model, position, force): the pair law at the table forces (m, N/m, N/m).
+        shape (model, position, force): the pair law at the table forces (m, N/m, N/m),
+        computed when first read.
     mesh : dict of str to MeshTable
-        Load sharing and mesh stiffness of every model over (cycle position, force).
+        Load sharing and mesh stiffness of every model over (cycle position, force),
+        computed when first read (the in-process chain's dynamics need only the pair
+        tables, so a chain point never pays for the load-sharing solve).
     iso : ISO6336Stiffness
-        ISO 6336-1 Method B stiffness of the pair (the independent check).
+        ISO 6336-1 Method B stiffness of the pair (the independent check), computed when
+        first read.
     """
 
     models: tuple[str, ...]
@@ -528,11 +534,30 @@ class MeshTables:
     deflections: NDArray[np.float64]
     solve_grid: NDArray[np.float64]
     pair_force: NDArray[np.float64]
-    pair_deflection: NDArray[np.float64]
-    pair_tangent_stiffness: NDArray[np.float64]
-    pair_contact_stiffness: NDArray[np.float64]
-    mesh: dict[str, MeshTable]
-    iso: ISO6336Stiffness
+
+    @cached_property
+    def pair_deflection(self) -> NDArray[np.float64]:
+        return np.stack([_on_forces(self.pair_laws[m].force, self.pair_laws[m].deflection, self.forces)
+                         for m in self.models])
+
+    @cached_property
+    def pair_tangent_stiffness(self) -> NDArray[np.float64]:
+        return np.stack([_on_forces(self.pair_laws[m].force, self.pair_laws[m].tangent_stiffness, self.forces)
+                         for m in self.models])
+
+    @cached_property
+    def pair_contact_stiffness(self) -> NDArray[np.float64]:
+        return np.stack([_on_forces(self.pair_laws[m].force, self.pair_laws[m].contact_stiffness, self.forces)
+                         for m in self.models])
+
+    @cached_property
+    def mesh(self) -> dict[str, MeshTable]:
+        return {m: mesh_table(self.geometry, self.pair_laws[m], self.solve_grid, self.cycle, self.forces)
+                for m in self.models}
+
+    @cached_property
+    def iso(self) -> ISO6336Stiffness:
+        return iso6336_for_pair(self.geometry)
 
 
 def mesh_tables(geometry: GearGeometry, curves: Mapping[str, PatchCurve], *,
@@ -580,11 +605,9 @@ def mesh_tables(geometry: GearGeometry, curves: Mapping[str, PatchCurve], *,
     n_slices = slice_count(face, sample_length, options.slices)
     slice_width = face / n_slices
     positions = np.linspace(geometry.s_A, geometry.s_E, options.positions)
-    compliance = pair_compliance(
-        geometry, positions, slice_width, youngs_modulus=e, poisson_ratio=nu,
-        bore_radius_driving=float(bore_radius_driving),
-        bore_radius_driven=float(bore_radius_driven),
-        include_foundation=options.include_foundation)
+    compliance = _slice_compliance(geometry, options.positions, slice_width, e, nu,
+                                   float(bore_radius_driving), float(bore_radius_driven),
+                                   bool(options.include_foundation))
     linear = compliance.total() / n_slices  # slices in parallel
     f_min, f_max = options.min_force, options.max_force
     forces = np.geomspace(f_min, f_max, options.forces)
@@ -594,7 +617,8 @@ def mesh_tables(geometry: GearGeometry, curves: Mapping[str, PatchCurve], *,
     slice_patch_area = slice_width * math.sqrt(float(patch_area))
     area_ratio = slice_patch_area / float(nominal_area)
     lam = options.lambda_c
-    curvature = curvature_coefficient(
+    # lambda_c = 1 ("unity") is no coefficient at all: the pair law integrates one row
+    curvature = None if lam["model"] == "unity" else curvature_coefficient(
         geometry, positions, slice_force, slice_width, e, nu, model=lam["model"],
         alpha_driving=lam["alpha_driving"], alpha_driven=lam["alpha_driven"],
         half_width=lam["half_width"])
@@ -643,14 +667,28 @@ def mesh_tables(geometry: GearGeometry, curves: Mapping[str, PatchCurve], *,
         contact_law_limits=limits, positions=positions, cycle=cycle, forces=forces,
         deflections=deflections, solve_grid=solve_grid,
         pair_force=np.stack([pair_force_table(law, deflections) for law in laws]),
-        pair_deflection=np.stack([_on_forces(law.force, law.deflection, forces) for law in laws]),
-        pair_tangent_stiffness=np.stack([_on_forces(law.force, law.tangent_stiffness, forces)
-                                         for law in laws]),
-        pair_contact_stiffness=np.stack([_on_forces(law.force, law.contact_stiffness, forces)
-                                         for law in laws]),
-        mesh={m: mesh_table(geometry, pair_laws[m], solve_grid, cycle, forces) for m in chosen},
-        iso=iso6336_for_pair(geometry),
     )
+
+
+@lru_cache(maxsize=16)
+def _slice_compliance(geometry: GearGeometry, n_positions: int, slice_width: float, youngs_modulus: float,
+                      poisson_ratio: float, bore_radius_driving: float, bore_radius_driven: float,
+                      include_foundation: bool) -> PairCompliance:
+    """The tooth and foundation compliance of one slice at ``n_positions`` positions over
+    [s_A, s_E] (:func:`~roughgear.gear.tooth_stiffness.pair_compliance`).
+
+    It depends on the gear pair only, so the points of an in-process study (the maps, the
+    global sensitivity analysis) share one computation; the arrays are read-only.
+    """
+    positions = np.linspace(geometry.s_A, geometry.s_E, n_positions)
+    compliance = pair_compliance(
+        geometry, positions, slice_width, youngs_modulus=youngs_modulus, poisson_ratio=poisson_ratio,
+        bore_radius_driving=bore_radius_driving, bore_radius_driven=bore_radius_driven,
+        include_foundation=include_foundation)
+    for value in vars(compliance).values():
+        if isinstance(value, np.ndarray):
+            value.setflags(write=False)
+    return compliance
 
 
 def _deflection_grid(smallest: float, largest: float, points: int) -> NDArray[np.float64]:
@@ -659,7 +697,7 @@ def _deflection_grid(smallest: float, largest: float, points: int) -> NDArray[np
 
 def _on_forces(law_force: NDArray[np.float64], values: NDArray[np.float64],
                forces: NDArray[np.float64]) -> NDArray[np.float64]:
-    return np.stack([np.interp(forces, law_force, row) for row in values])
+    return interp_shared_grid(forces, law_force, values)
 
 
 def hertz_half_width(geometry: GearGeometry, positions: NDArray[np.float64],

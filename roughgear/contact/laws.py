@@ -378,10 +378,34 @@ def kogut_etsion_ratios(
     if plastic_stiffness == "zero":
         stiff_coef[REGIME_PLASTIC] = 0.0
     stiff_exp = load_exp - 1.0
-    area_ratio = area_coef[code] * w ** area_exp[code]
-    load_ratio = load_coef[code] * w ** load_exp[code]
-    stiffness_ratio = stiff_coef[code] * w ** stiff_exp[code]
-    return area_ratio, load_ratio, stiffness_ratio
+    regimes = [(r, code == r) for r in range(REGIME_ELASTIC, REGIME_PLASTIC + 1)]
+    return tuple(_power_law(w, regimes, coef, exponent) for coef, exponent in
+                 ((area_coef, area_exp), (load_coef, load_exp), (stiff_coef, stiff_exp)))
+
+
+def _power_law(w: NDArray[np.float64], regimes: list[tuple[int, NDArray[np.bool_]]],
+               coef: NDArray[np.float64], exponent: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``coef[code] * w ** exponent[code]``, one regime at a time.
+
+    Bit for bit the fancy-indexed form: each regime's power is the same ``pow`` with a
+    scalar exponent, and w^1 = w and w^0 = 1 exactly (C99 F.9.4.4 for the second; the
+    first is x itself, the correctly rounded value), so the regimes with those exponents
+    (the fully plastic one, where a sweep spends most of its contacts) need no ``pow``.
+    """
+    out = np.empty(w.shape)
+    for r, mask in regimes:
+        if not mask.any():
+            continue
+        e = float(exponent[r])
+        part = w[mask]
+        if e == 1.0:
+            value = part
+        elif e == 0.0:
+            value = np.ones_like(part)
+        else:
+            value = np.power(part, e)
+        out[mask] = coef[r] * value
+    return out
 
 
 def kogut_etsion(

@@ -27,7 +27,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from roughgear.asperity import AsperityCatalogue, base_diameter, truncated_counts, truncated_radius
+from roughgear.asperity import AsperityCatalogue, base_diameter, truncated_radius
 from roughgear.contact.laws import (
     REGIME_ELASTIC,
     REGIME_ELASTOPLASTIC_1,
@@ -171,7 +171,7 @@ def proposed_curve(
     nominal_area: float | None = None,
     eq5_factor: int = 1,
     plastic_stiffness: Literal["derivative", "zero"] = "derivative",
-    levels_per_chunk: int = 64,
+    pairs_per_chunk: int = 2_000_000,
 ) -> ContactCurve:
     """Load and stiffness of the real asperities against a flat (paper Eq. 10).
 
@@ -190,8 +190,9 @@ def proposed_curve(
         Factor of Eq. 5.
     plastic_stiffness : {"derivative", "zero"}
         Fully plastic stiffness convention (reference B.2).
-    levels_per_chunk : int
-        Levels evaluated together (bounds the memory to asperities x chunk).
+    pairs_per_chunk : int
+        Most (asperity, level) contacts evaluated together (bounds the memory to about
+        100 bytes each); a level is never split between chunks.
 
     Returns
     -------
@@ -199,9 +200,14 @@ def proposed_curve(
 
     Notes
     -----
-    Asperities are sorted highest first and their basins stored in that order, so the
-    asperities a flat at d can touch, and their nodes, are prefixes of the catalogue: each
-    chunk of levels works on that prefix only.
+    Only the contacts are evaluated: asperity i touches the flats below its peak, the
+    levels k >= k_i, so the (asperity, level) pairs are a ragged array of
+    sum_i (n_levels - k_i) entries, in most sweeps a few per cent of the full
+    asperities x levels matrix. M_ri at every pair comes from one pass over the basin
+    nodes: node n of basin i is above the flats from level k0_n on (k0_n >= k_i, the peak
+    is its basin's highest node), so a histogram of k0_n per asperity, summed along the
+    levels, is M_ri (Eq. 6). Cost O(N_nodes + pairs). The sums of Eq. 10 add the pairs of
+    each level in the order of the asperities.
     """
     d = np.asarray(flat_heights, dtype=np.float64)
     if d.ndim != 1 or d.size < 2 or np.any(np.diff(d) >= 0) or d[-1] < 0:
@@ -210,31 +216,28 @@ def proposed_curve(
     scale = 1.0 if nominal_area is None else float(nominal_area) / patch
     if not scale > 0:
         raise ValueError(f"nominal_area must be > 0 m^2, got {nominal_area!r}")
+    if pairs_per_chunk < 1:
+        raise ValueError(f"pairs_per_chunk must be >= 1, got {pairs_per_chunk!r}")
     n = d.size
     load, stiffness, area = (np.zeros(n) for _ in range(3))
     counts = {code: np.zeros(n, dtype=np.int64) for code in
               (REGIME_ELASTIC, REGIME_ELASTOPLASTIC_1, REGIME_ELASTOPLASTIC_2, REGIME_PLASTIC)}
     heights = catalogue.height
-    for start in range(0, n, levels_per_chunk):
-        chunk = slice(start, min(start + levels_per_chunk, n))
-        levels = d[chunk]
-        # asperities with A_i > min(levels): a prefix, since heights are descending
-        n_touch = int(np.searchsorted(-heights, -levels.min(), side="left"))
-        if n_touch == 0:
-            continue
-        prefix = _prefix(catalogue, n_touch)
-        m_ri = truncated_counts(prefix, levels)  # (n_touch, chunk)
-        active = np.nonzero(heights[:n_touch, None] > levels[None, :])
-        response, _, _ = asperity_contact(
-            heights[active[0]], m_ri[active], levels[active[1]], catalogue.spacing_x,
-            catalogue.spacing_y, material, eq5_factor=eq5_factor, plastic_stiffness=plastic_stiffness,
-        )
-        width = levels.size
-        load[chunk] = np.bincount(active[1], weights=response.load, minlength=width)
-        stiffness[chunk] = np.bincount(active[1], weights=response.stiffness, minlength=width)
-        area[chunk] = np.bincount(active[1], weights=response.area, minlength=width)
-        for code, total in counts.items():
-            total[chunk] = np.bincount(active[1][response.regime == code], minlength=width)
+    # first level each asperity touches: k_i = number of flats at or above its peak (the
+    # flats decrease, so -d increases); the touching asperities are a prefix
+    first = np.searchsorted(-d, -heights, side="right")
+    n_touch = int(np.count_nonzero(first < n))
+    if n_touch:
+        first = first[:n_touch]
+        end = int(catalogue.basin_start[n_touch - 1] + catalogue.basin_size[n_touch - 1])
+        node_label = np.repeat(np.arange(n_touch), catalogue.basin_size[:n_touch])
+        # first level each node is above: k0_n
+        node_first = np.searchsorted(-d, -catalogue.node_height[:end], side="right")
+        # contacts per level: asperities with A_i > d_k (first <= k)
+        per_level = np.cumsum(np.bincount(first, minlength=n))
+        for levels in _level_chunks(per_level, int(pairs_per_chunk)):
+            _sweep_chunk(catalogue, material, d, levels, first, node_label, node_first,
+                         eq5_factor, plastic_stiffness, load, stiffness, area, counts)
     approach = heights[0] - d if catalogue.n_asperities else np.zeros_like(d)
     n_contacts = sum(counts.values())
     load *= scale
@@ -249,12 +252,49 @@ def proposed_curve(
     )
 
 
-def _prefix(catalogue: AsperityCatalogue, n: int) -> AsperityCatalogue:
-    """The first ``n`` asperities of a catalogue and their nodes (a contiguous prefix)."""
-    end = int(catalogue.basin_start[n - 1] + catalogue.basin_size[n - 1])
-    return AsperityCatalogue(
-        catalogue.row[:n], catalogue.col[:n], catalogue.x[:n], catalogue.y[:n],
-        catalogue.height[:n], catalogue.basin_start[:n], catalogue.basin_size[:n],
-        catalogue.node_height[:end], catalogue.spacing_x, catalogue.spacing_y,
-        catalogue.n_unlabelled, catalogue.grid_shape,
+def _level_chunks(per_level: NDArray[np.int64], budget: int) -> list[slice]:
+    """Consecutive level ranges of at most ``budget`` contacts each (at least one level)."""
+    chunks, start, n = [], 0, per_level.size
+    while start < n:
+        total = np.cumsum(per_level[start:])
+        stop = start + max(1, int(np.searchsorted(total, budget, side="right")))
+        chunks.append(slice(start, stop))
+        start = stop
+    return chunks
+
+
+def _sweep_chunk(catalogue: AsperityCatalogue, material: Material, d: NDArray[np.float64],
+                 levels: slice, first: NDArray[np.intp], node_label: NDArray[np.intp],
+                 node_first: NDArray[np.intp], eq5_factor: int, plastic_stiffness: str,
+                 load: NDArray[np.float64], stiffness: NDArray[np.float64],
+                 area: NDArray[np.float64], counts: dict[int, NDArray[np.int64]]) -> None:
+    """Eqs. 5-8 and 10 at every contact of the levels ``levels``; sums into the outputs."""
+    lo, hi = levels.start, levels.stop
+    touching = int(np.count_nonzero(first < hi))  # a prefix: the heights descend
+    if touching == 0:
+        return
+    start_level = np.maximum(first[:touching], lo)
+    width = hi - start_level  # contacts of each asperity in the chunk (>= 1)
+    offset = np.concatenate(([0], np.cumsum(width)[:-1]))
+    n_pairs = int(width.sum())
+    pair_asperity = np.repeat(np.arange(touching), width)
+    pair_level = np.arange(n_pairs) - np.repeat(offset - start_level, width)
+    # M_ri: the asperity's nodes above each level; nodes above every level of the chunk
+    # (k0 < lo) count at its first one, nodes reached inside the chunk at their own level
+    nodes = np.flatnonzero((node_label < touching) & (node_first < hi))
+    label = node_label[nodes]
+    at = offset[label] + np.maximum(node_first[nodes], lo) - start_level[label]
+    hist = np.bincount(at, minlength=n_pairs)
+    running = np.cumsum(hist)
+    m_ri = running - np.repeat(running[offset] - hist[offset], width)
+    response, _, _ = asperity_contact(
+        catalogue.height[pair_asperity], m_ri, d[pair_level], catalogue.spacing_x,
+        catalogue.spacing_y, material, eq5_factor=eq5_factor, plastic_stiffness=plastic_stiffness,
     )
+    where = pair_level - lo
+    size = hi - lo
+    load[levels] = np.bincount(where, weights=response.load, minlength=size)
+    stiffness[levels] = np.bincount(where, weights=response.stiffness, minlength=size)
+    area[levels] = np.bincount(where, weights=response.area, minlength=size)
+    for code, total in counts.items():
+        total[levels] = np.bincount(where[response.regime == code], minlength=size)

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -193,6 +194,17 @@ def harmonic_amplitudes(
     x = _signal(signal, 2)
     rate = _rate("rate", rate)
     f_m = _rate("mesh_frequency", mesh_frequency)
+    _check_harmonics(x.size, rate, f_m, n_harmonics)
+    x = x[: whole_period_samples(x.size, rate, f_m)]
+    n = x.size
+    k = np.arange(1, n_harmonics + 1)
+    phase = np.exp(-2j * np.pi * np.outer(k, np.arange(n)) * f_m / rate)
+    return 2.0 / n * np.abs(phase @ x)
+
+
+def _check_harmonics(n_samples: int, rate: float, f_m: float, n_harmonics: int) -> None:
+    """The refusals of :func:`harmonic_amplitudes`: ``n_harmonics`` an integer >= 1 below
+    the Nyquist frequency, and at least one mesh period of samples."""
     if isinstance(n_harmonics, bool) or not isinstance(n_harmonics, (int, np.integer)) or (
         n_harmonics < 1
     ):
@@ -202,16 +214,11 @@ def harmonic_amplitudes(
             f"n_harmonics={n_harmonics} at mesh_frequency={f_m:g} Hz reaches the Nyquist "
             f"frequency {0.5 * rate:g} Hz; allowed: n_harmonics < {0.5 * rate / f_m:.3f}"
         )
-    if x.size < rate / f_m - 1e-9:
+    if n_samples < rate / f_m - 1e-9:
         raise ConfigError(
-            f"signal has {x.size} samples, less than one mesh period ({rate / f_m:.1f} samples); "
+            f"signal has {n_samples} samples, less than one mesh period ({rate / f_m:.1f} samples); "
             "allowed: at least one mesh period"
         )
-    x = x[: whole_period_samples(x.size, rate, f_m)]
-    n = x.size
-    k = np.arange(1, n_harmonics + 1)
-    phase = np.exp(-2j * np.pi * np.outer(k, np.arange(n)) * f_m / rate)
-    return 2.0 / n * np.abs(phase @ x)
 
 
 @dataclass(frozen=True)
@@ -223,25 +230,50 @@ class RecordMetrics:
     rms_acceleration, peak_to_peak_acceleration : float
         Of the analysed acceleration (the driving gear's vertical axis), m/s^2.
     frequency, amplitude : ndarray
-        Its one-sided amplitude spectrum (Hz, m/s^2), :func:`amplitude_spectrum`.
+        Its one-sided amplitude spectrum (Hz, m/s^2), :func:`amplitude_spectrum`; computed
+        when first read (the maps and the global sensitivity analysis need only the scalars).
     harmonic_amplitude : ndarray
-        Amplitudes at k f_m, k = 1 .. n, m/s^2 (:func:`harmonic_amplitudes`).
+        Amplitudes at k f_m, k = 1 .. n, m/s^2 (:func:`harmonic_amplitudes`); computed when
+        first read, its arguments checked when the metrics are made.
     max_mesh_stiffness, mean_mesh_stiffness, min_mesh_stiffness : float
         Of the tangent mesh stiffness while the teeth are in contact, N/m.
     fraction_beyond_contact_curve : float
         Share of the record whose force per pair exceeds the range the rough contact law
         covers (0 for a law with no limit, such as smooth Hertz).
+    signal : ndarray
+        The analysed acceleration, m/s^2.
+    rate, mesh_frequency : float
+        Its sampling rate and f_m, Hz.
+    n_harmonics : int
+        Mesh harmonics measured.
     """
 
     rms_acceleration: float
     peak_to_peak_acceleration: float
-    frequency: NDArray[np.float64]
-    amplitude: NDArray[np.float64]
-    harmonic_amplitude: NDArray[np.float64]
     max_mesh_stiffness: float
     mean_mesh_stiffness: float
     min_mesh_stiffness: float
     fraction_beyond_contact_curve: float
+    signal: NDArray[np.float64]
+    rate: float
+    mesh_frequency: float
+    n_harmonics: int
+
+    @cached_property
+    def _spectrum(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        return amplitude_spectrum(self.signal, self.rate, self.mesh_frequency)
+
+    @property
+    def frequency(self) -> NDArray[np.float64]:
+        return self._spectrum[0]
+
+    @property
+    def amplitude(self) -> NDArray[np.float64]:
+        return self._spectrum[1]
+
+    @cached_property
+    def harmonic_amplitude(self) -> NDArray[np.float64]:
+        return harmonic_amplitudes(self.signal, self.rate, self.mesh_frequency, self.n_harmonics)
 
 
 def record_metrics(acceleration: ArrayLike, rate: float, mesh_frequency: float,
@@ -281,8 +313,8 @@ def record_metrics(acceleration: ArrayLike, rate: float, mesh_frequency: float,
         If the teeth lost contact over the whole record.
     """
     signal = _signal(acceleration)
-    frequency, amplitude = amplitude_spectrum(signal, rate, mesh_frequency)
-    harmonics = harmonic_amplitudes(signal, rate, mesh_frequency, n_harmonics)
+    rate, mesh_frequency = _rate("rate", rate), _rate("mesh_frequency", mesh_frequency)
+    _check_harmonics(signal.size, rate, mesh_frequency, n_harmonics)
     in_contact = ~np.asarray(contact_lost, dtype=bool)
     if not np.any(in_contact):
         raise NumericalError(f"{where}: the teeth lost contact over the whole record")
@@ -292,9 +324,9 @@ def record_metrics(acceleration: ArrayLike, rate: float, mesh_frequency: float,
     beyond = float(np.mean(per_pair > limit)) if np.isfinite(limit) else 0.0
     return RecordMetrics(
         rms_acceleration=rms(signal), peak_to_peak_acceleration=peak_to_peak(signal),
-        frequency=frequency, amplitude=amplitude, harmonic_amplitude=harmonics,
         max_mesh_stiffness=float(k[in_contact].max()),
         mean_mesh_stiffness=float(k[in_contact].mean()),
         min_mesh_stiffness=float(k[in_contact].min()),
-        fraction_beyond_contact_curve=beyond,
+        fraction_beyond_contact_curve=beyond, signal=signal, rate=rate,
+        mesh_frequency=mesh_frequency, n_harmonics=int(n_harmonics),
     )

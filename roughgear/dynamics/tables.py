@@ -109,8 +109,13 @@ class PairForceTable:
         gives a continuous k(t) that converges at second order to the law's tangent
         stiffness (sheet Section 5.2: report the tangent stiffness the dynamics feels).
         """
-        edge = 2 if self.deflection.size >= 3 else 1
-        return np.gradient(self.force, self.deflection, axis=1, edge_order=edge)
+        cached = self.__dict__.get("_tangent")
+        if cached is None:  # computed once per table (the statics and the run each read it)
+            edge = 2 if self.deflection.size >= 3 else 1
+            cached = np.gradient(self.force, self.deflection, axis=1, edge_order=edge)
+            cached.setflags(write=False)
+            object.__setattr__(self, "_tangent", cached)
+        return cached
 
 
 @dataclass(frozen=True)

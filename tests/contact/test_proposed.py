@@ -89,7 +89,7 @@ def test_numeric_and_analytic_stiffness_agree_in_magnitude(rough_curve):
 def test_scaling_to_a_nominal_area_and_chunking_change_nothing_else(rough_curve):
     cat, curve = rough_curve
     flats = curve.flat_height
-    doubled = proposed_curve(cat, STEEL, flats, nominal_area=2 * cat.patch_area, levels_per_chunk=7)
+    doubled = proposed_curve(cat, STEEL, flats, nominal_area=2 * cat.patch_area, pairs_per_chunk=7)
     np.testing.assert_allclose(doubled.load, 2 * curve.load, rtol=1e-12)
     np.testing.assert_allclose(doubled.stiffness, 2 * curve.stiffness, rtol=1e-12)
     np.testing.assert_array_equal(doubled.n_contacts, curve.n_contacts)

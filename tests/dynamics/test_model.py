@@ -209,6 +209,42 @@ def test_quasi_static_hertz_matches_analytic_load_sharing():
     assert np.all(qs.mesh_stiffness > qs.mesh_stiffness_secant)
 
 
+def _full_array_load_sharing(sys_, u):
+    """The load sharing written plainly: the whole (position, pair, deflection) force array,
+    summed over the pairs, the count of nodes below the static force, then the pair rows at
+    lambda (what quasi_static_mesh computes column by column)."""
+    from roughgear.gear.geometry import pair_positions
+    from roughgear.interpolate import interp_last_axis, interp_rows
+
+    table, f = sys_.pair_force, sys_.static_mesh_force
+    s, contact = pair_positions(GEOMETRY, u)
+    cols = interp_rows(table.position, table.force, s) * contact[..., None]
+    total = cols.sum(axis=1)
+    idx = np.clip((total < f).sum(axis=1) - 1, 0, table.deflection.size - 2)
+    rows = np.arange(u.size)
+    lo, hi = total[rows, idx], total[rows, idx + 1]
+    d0, d1 = table.deflection[idx], table.deflection[idx + 1]
+    lam = d0 + (f - lo) / np.where(hi > lo, hi - lo, 1.0) * (d1 - d0)
+    lam_pairs = np.broadcast_to(lam[:, None], s.shape)
+    tangent = interp_rows(table.position, table.tangent_stiffness(), s)
+    k = np.sum(interp_last_axis(table.deflection, tangent, lam_pairs, clamp=True) * contact, axis=1)
+    return lam, k, interp_last_axis(table.deflection, cols, lam_pairs, clamp=False)
+
+
+@pytest.mark.parametrize("torque", [5.0, 250.0, 900.0])
+@pytest.mark.parametrize("table", ["hertz", "linear", "ramp"])
+def test_load_sharing_by_bisection_equals_the_full_array_form(table, torque):
+    tables = {"hertz": hertz_table, "linear": lambda: profile_linear_table(201),
+              "ramp": lambda: ramp_linear_table(8e8)}
+    sys_ = GearSystem(geometry=GEOMETRY, pair_force=tables[table](), torque_driving=torque)
+    u = np.linspace(0.0, GEOMETRY.base_pitch, 301, endpoint=False)
+    qs = quasi_static_mesh(sys_, u)
+    lam, k, pair_force = _full_array_load_sharing(sys_, u)
+    np.testing.assert_array_equal(qs.transmission_error, lam)
+    np.testing.assert_array_equal(qs.mesh_stiffness, k)
+    np.testing.assert_array_equal(qs.pair_force, pair_force)
+
+
 def test_mesh_potential_is_the_integral_of_the_force():
     table = hertz_table()
     s = np.full(5, 0.5 * (GEOMETRY.s_A + GEOMETRY.s_E) + 1.3e-5)
