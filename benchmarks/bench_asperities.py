@@ -1,4 +1,4 @@
-"""Benchmark of stage 2: the vectorised asperity catalogue against a literal loop of Algorithm 1.
+"""Benchmark of stage 2: the asperity catalogue (compiled and numpy paths) against a literal loop of Algorithm 1.
 
 Both sides compute the whole catalogue that stage 2 writes: the peaks (Algorithm 1,
 lines 5-12), every node's basin by steepest ascent, and, for the four catalogue levels,
@@ -78,8 +78,8 @@ def literal_algorithm1(z: np.ndarray, dx: float):
     return peaks, label, scales, steps / z.size
 
 
-def vectorised_catalogue(z: np.ndarray, dx: float):
-    cat = build_catalogue(z, dx)
+def vectorised_catalogue(z: np.ndarray, dx: float, engine: str = "compiled"):
+    cat = build_catalogue(z, dx, engine=engine)
     scales = asperity_scales(cat, np.asarray(LEVELS) * cat.height[0], PROFILE_DIMENSION, GAMMA)
     return cat, scales
 
@@ -105,11 +105,14 @@ def main() -> None:
     z = surface_height(spec, 20240615, 0)
     loop_time, path = check_agreement(z[:crop, :crop], spec.spacing)
     fast = best_time(lambda: vectorised_catalogue(z, spec.spacing), repeat=20)
+    vectorised = best_time(lambda: vectorised_catalogue(z, spec.spacing, "numpy"), repeat=20)
     baseline = loop_time * (n / crop) ** 2
     cat, _ = vectorised_catalogue(z, spec.spacing)
-    report(f"asperity catalogue {n}^2, 4 levels", fast, baseline,
+    report(f"asperity catalogue {n}^2, 4 levels, compiled", fast, baseline,
            f"({cat.n_asperities} asperities; loop timed on {crop}^2: {loop_time:.2f} s x "
            f"{(n / crop) ** 2:.0f}; mean ascent {path:.1f} steps)")
+    report(f"asperity catalogue {n}^2, 4 levels, numpy", vectorised, baseline,
+           "(the path a stage job of this size takes without numba loaded)")
 
 
 if __name__ == "__main__":

@@ -1,17 +1,18 @@
 """Benchmark of stage 3: the vectorised proposed contact curve against a per-level loop.
 
-Fast path: roughgear.contact.proposed.proposed_curve on the catalogue of a 1024^2 grade-6
-surface at 500 flat positions. Baseline: a plain Python loop over levels and, inside, over
+Fast paths: roughgear.contact.proposed.proposed_curve on the catalogue of a 1024^2 grade-6
+surface at 500 flat positions, by its compiled kernel (numba) and by its vectorised numpy
+path (both give the same bits). Baseline: a plain Python loop over levels and, inside, over
 the asperities the flat touches: the truncated node count of each basin (one numpy count
 per asperity), then Eqs. 5-8 and the Kogut-Etsion law in scalar math. The loop runs on
-every 10th level and its time is scaled by 10 (the work per level varies, the sample
-spans the whole sweep); both results are compared on those levels first.
+every 10th level and its time (best of 3, as the fast paths' best of 5) is scaled by 10 (the
+work per level varies, the sample spans the whole sweep); both results are compared on
+those levels first.
 Run: python benchmarks/bench_contact.py
 """
 
 import math
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -29,7 +30,7 @@ MATERIAL = Material.from_bodies(210e9, 0.3, 210e9, 0.3, 0.994e9)
 
 
 def scalar_kogut_etsion(delta: float, radius: float, delta_c: float) -> tuple[float, float]:
-    e, h, k = MATERIAL.effective_modulus, MATERIAL.hardness, MATERIAL.hardness_coefficient
+    e, k = MATERIAL.effective_modulus, MATERIAL.hardness_coefficient
     w = delta / delta_c
     p_c = 4 / 3 * e * math.sqrt(radius) * delta_c**1.5
     unit = e * math.sqrt(radius * delta_c)
@@ -67,16 +68,21 @@ def main() -> None:
     spec = SurfaceSpec(2.5068, 8.2493e-10, 6.4e-4, 1024)
     cat = build_catalogue(surface_height(spec, 20240615, 0), spec.spacing)
     flats = approach_levels(cat.height[0], 500)
-    fast = best_time(lambda: proposed_curve(cat, MATERIAL, flats), repeat=3)
-    curve = proposed_curve(cat, MATERIAL, flats)
+    proposed_curve(cat, MATERIAL, flats, engine="compiled")  # compile, or load numba's cache
+    fast = best_time(lambda: proposed_curve(cat, MATERIAL, flats, engine="compiled"), repeat=5)
+    vectorised = best_time(lambda: proposed_curve(cat, MATERIAL, flats, engine="numpy"), repeat=5)
+    curve = proposed_curve(cat, MATERIAL, flats, engine="compiled")
     sample = slice(0, None, 10)
-    start = time.perf_counter()
+    loop_time = best_time(lambda: loop_curve(cat, flats[sample]), repeat=3)
     loads, stiffnesses = loop_curve(cat, flats[sample])
-    loop_time = time.perf_counter() - start
     np.testing.assert_allclose(loads, curve.load[sample], rtol=1e-9)
     np.testing.assert_allclose(stiffnesses, curve.stiffness[sample], rtol=1e-9)
-    report(f"proposed curve 1024^2, 500 levels ({cat.n_asperities} asperities)", fast, loop_time * 10,
-           f"(loop timed on 50 levels: {loop_time:.1f} s x 10)")
+    contacts = int(curve.n_contacts.sum())
+    report("proposed curve 1024^2, 500 levels, compiled", fast, loop_time * 10,
+           f"({cat.n_asperities} asperities, {contacts} contacts; loop timed on 50 levels: "
+           f"{loop_time:.1f} s x 10)")
+    report("proposed curve 1024^2, 500 levels, numpy", vectorised, loop_time * 10,
+           "(the vectorised path a small sweep takes without numba loaded)")
 
 
 if __name__ == "__main__":

@@ -27,7 +27,9 @@ parent[parent]``), which needs about log2 of the longest ascent path in passes o
 
 from __future__ import annotations
 
+import sys
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 from numpy.typing import NDArray
@@ -233,8 +235,14 @@ def basin_roots(parent: NDArray[np.integer]) -> NDArray[np.integer]:
     return root
 
 
+#: Grid nodes above which ``engine="auto"`` compiles even without numba loaded (the numpy
+#: path then spends more than numba's 0.3 s import: about 1.4 x 1000^2 nodes).
+COMPILED_FROM_NODES = 1_500_000
+
+
 def build_catalogue(height: NDArray[np.float64], spacing_x: float,
-                    spacing_y: float | None = None) -> AsperityCatalogue:
+                    spacing_y: float | None = None, *,
+                    engine: Literal["auto", "numpy", "compiled"] = "auto") -> AsperityCatalogue:
     """Find every asperity of a height map and its basin (Algorithm 1).
 
     Parameters
@@ -243,6 +251,12 @@ def build_catalogue(height: NDArray[np.float64], spacing_x: float,
         Heights in m (rows = y, columns = x). The mean is removed first.
     spacing_x, spacing_y : float
         Grid spacings in m (``spacing_y`` defaults to ``spacing_x``).
+    engine : {"auto", "numpy", "compiled"}
+        ``numpy``: shifted views, pointer jumping and a stable sort; ``compiled``: the numba
+        kernels of :mod:`roughgear._catalogue_compiled`, the same catalogue exactly;
+        ``auto`` (default): compiled when numba is already loaded in the process (the
+        in-process chain) or the grid has more than :data:`COMPILED_FROM_NODES` nodes,
+        numpy otherwise (an asperity stage job of the default size).
 
     Returns
     -------
@@ -260,29 +274,44 @@ def build_catalogue(height: NDArray[np.float64], spacing_x: float,
     total = z.sum()  # one pass: non-finite iff some height is (or the sum overflows)
     if not np.isfinite(total):
         raise ValueError(f"height holds {np.count_nonzero(~np.isfinite(z))} NaN or Inf value(s)")
+    if engine not in ("auto", "numpy", "compiled"):
+        raise ValueError(f"engine must be 'auto', 'numpy' or 'compiled', got {engine!r}")
+    compiled = engine == "compiled" or (engine == "auto" and ("numba" in sys.modules
+                                                              or z.size > COMPILED_FROM_NODES))
     spacing_y = spacing_x if spacing_y is None else spacing_y
     z = z - total / z.size
     ny, nx = z.shape
     flat = z.ravel()
-    best, direction = _steepest_neighbour(z)
-    peak_flat = np.flatnonzero(_interior_peaks(z, best))
+    if compiled:
+        from roughgear import _catalogue_compiled as kernel
+
+        parent, peak = kernel.ascent(z, kernel._DR, kernel._DC)
+        peak_flat = np.flatnonzero(peak)
+    else:
+        best, direction = _steepest_neighbour(z)
+        peak_flat = np.flatnonzero(_interior_peaks(z, best))
     # highest first; equal heights keep grid order (stable sort)
     peak_flat = peak_flat[np.argsort(-flat[peak_flat], kind="stable")]
-    label_type = np.int16 if peak_flat.size < np.iinfo(np.int16).max else np.int64
+    label_type = np.int64 if compiled or peak_flat.size >= np.iinfo(np.int16).max else np.int16
     asperity_of_root = np.full(flat.size, -1, dtype=label_type)
     asperity_of_root[peak_flat] = np.arange(peak_flat.size)
-    label = asperity_of_root[basin_roots(_parent_from(z, best, direction))]
-    # group the nodes by asperity (a stable sort of small integers is a radix sort), the
-    # unlabelled nodes (-1) first; within a basin the nodes keep their grid order
-    order = np.argsort(label, kind="stable")
-    n_unlabelled = int(np.count_nonzero(label < 0))
-    order = order[n_unlabelled:]
-    basin_size = np.bincount(label.astype(np.intp) + 1, minlength=peak_flat.size + 1)[1:].astype(np.int64)
+    if compiled:
+        label, count = kernel.labels(kernel.roots(parent), asperity_of_root, peak_flat.size)
+        node_height = kernel.grouped_heights(label, count, flat)
+        basin_size, n_unlabelled = count[1:], int(count[0])
+    else:
+        label = asperity_of_root[basin_roots(_parent_from(z, best, direction))]
+        # group the nodes by asperity (a stable sort of small integers is a radix sort), the
+        # unlabelled nodes (-1) first; within a basin the nodes keep their grid order
+        order = np.argsort(label, kind="stable")
+        n_unlabelled = int(np.count_nonzero(label < 0))
+        basin_size = np.bincount(label.astype(np.intp) + 1, minlength=peak_flat.size + 1)[1:].astype(np.int64)
+        node_height = flat[order[n_unlabelled:]]
     basin_start = np.concatenate(([0], np.cumsum(basin_size)[:-1])).astype(np.int64)
     row, col = np.divmod(peak_flat, nx)
     return AsperityCatalogue(
         row=row, col=col, x=col * spacing_x, y=row * spacing_y, height=flat[peak_flat],
-        basin_start=basin_start, basin_size=basin_size, node_height=flat[order],
+        basin_start=basin_start, basin_size=basin_size, node_height=node_height,
         spacing_x=float(spacing_x), spacing_y=float(spacing_y),
         n_unlabelled=n_unlabelled, grid_shape=(ny, nx),
     )

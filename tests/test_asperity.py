@@ -155,3 +155,25 @@ def test_eq5_fractal_roughness_and_frequency_index():
 def test_base_diameter_is_nan_where_the_flat_does_not_truncate():
     result = base_diameter(np.array([1e-6, 1e-6]), np.array([1e-6, 1e-6]), np.array([2e-6, -1e-7]))
     assert np.all(np.isnan(result))
+
+
+@pytest.mark.parametrize("surface", ["fractal", "fractal-odd", "plateaus", "flat", "integers"])
+def test_compiled_and_numpy_catalogues_are_identical(surface):
+    """The numba kernels (ascent, roots, counting sort) give the numpy path's catalogue,
+    field for field and bit for bit, also where ties and plateaus decide."""
+    rng = np.random.default_rng(3)
+    spec = SurfaceSpec(2.45, 5e-10, 6.4e-4, 160)
+    z = {"fractal": lambda: surface_height(spec, 7, 1),
+         "fractal-odd": lambda: surface_height(spec, 7, 2)[:97, :131],
+         "plateaus": lambda: np.round(rng.normal(size=(61, 83)), 1),
+         "flat": lambda: np.zeros((9, 12)),
+         "integers": lambda: np.round(rng.normal(size=(120, 40)) * 3)}[surface]()
+    numpy_cat = build_catalogue(z, 1e-6, 1.3e-6, engine="numpy")
+    compiled = build_catalogue(z, 1e-6, 1.3e-6, engine="compiled")
+    for field in numpy_cat.__dataclass_fields__:
+        expected, got = getattr(numpy_cat, field), getattr(compiled, field)
+        if isinstance(expected, np.ndarray):
+            assert got.dtype == expected.dtype, field
+        np.testing.assert_array_equal(got, expected, err_msg=field)
+    with pytest.raises(ValueError, match="engine must be"):
+        build_catalogue(z, 1e-6, engine="gpu")

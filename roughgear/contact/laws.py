@@ -62,6 +62,7 @@ __all__ = [
     "fractal_roughness_from_cosine",
     "fractal_critical_interference",
     "critical_base_diameter",
+    "ke_coefficients",
 ]
 
 REGIME_NONE: int = -1
@@ -367,28 +368,45 @@ def kogut_etsion_ratios(
     if np.any((code < REGIME_ELASTIC) | (code > REGIME_PLASTIC)):
         raise ConfigError(f"regime = {code!r} is not allowed; allowed: integers 0..3")
     w, code = np.broadcast_arrays(w, code.astype(np.intp))
+    area_coef, area_exp, load_coef, load_exp, stiff_coef, stiff_exp = ke_coefficients(
+        hardness_coefficient, plastic_stiffness)
+    regimes = [(r, code == r) for r in range(REGIME_ELASTIC, REGIME_PLASTIC + 1)]
+    return tuple(_power_law(w, regimes, coef, exponent) for coef, exponent in
+                 ((area_coef, area_exp), (load_coef, load_exp), (stiff_coef, stiff_exp)))
+
+
+def ke_coefficients(hardness_coefficient: float, plastic_stiffness: PlasticStiffness = "derivative",
+                    ) -> tuple[NDArray[np.float64], ...]:
+    """Coefficients and exponents of the Kogut-Etsion fits, one entry per regime.
+
+    Returns
+    -------
+    area_coef, area_exp, load_coef, load_exp, stiff_coef, stiff_exp : ndarray, shape (4,)
+        A/A_c = area_coef w^area_exp, P/P_c = load_coef w^load_exp and
+        k / (E* sqrt(R delta_c)) = stiff_coef w^stiff_exp (:func:`kogut_etsion_ratios`).
+    """
+    checks.choice("plastic_stiffness", plastic_stiffness, get_args(PlasticStiffness))
     k_coeff = float(hardness_coefficient)
-    area_coef = np.asarray(KE_AREA_COEFFICIENTS)
-    area_exp = np.asarray(KE_AREA_EXPONENTS)
+    area_coef = np.asarray(KE_AREA_COEFFICIENTS, dtype=np.float64)
+    area_exp = np.asarray(KE_AREA_EXPONENTS, dtype=np.float64)
     load_coef = np.array([*KE_LOAD_COEFFICIENTS, 3.0 / k_coeff])
-    load_exp = np.asarray(KE_LOAD_EXPONENTS)
+    load_exp = np.asarray(KE_LOAD_EXPONENTS, dtype=np.float64)
     # k / (E* sqrt(R delta_c)) = d(P/P_c)/dw * (P_c/delta_c) / (E* sqrt(R delta_c)),
     # with P_c/delta_c = (4/3) E* sqrt(R delta_c).
     stiff_coef = (4.0 / 3.0) * load_coef * load_exp
     if plastic_stiffness == "zero":
         stiff_coef[REGIME_PLASTIC] = 0.0
     stiff_exp = load_exp - 1.0
-    regimes = [(r, code == r) for r in range(REGIME_ELASTIC, REGIME_PLASTIC + 1)]
-    return tuple(_power_law(w, regimes, coef, exponent) for coef, exponent in
-                 ((area_coef, area_exp), (load_coef, load_exp), (stiff_coef, stiff_exp)))
+    return area_coef, area_exp, load_coef, load_exp, stiff_coef, stiff_exp
 
 
 def _power_law(w: NDArray[np.float64], regimes: list[tuple[int, NDArray[np.bool_]]],
                coef: NDArray[np.float64], exponent: NDArray[np.float64]) -> NDArray[np.float64]:
     """``coef[code] * w ** exponent[code]``, one regime at a time.
 
-    Bit for bit the fancy-indexed form: each regime's power is the same ``pow`` with a
-    scalar exponent, and w^1 = w and w^0 = 1 exactly (C99 F.9.4.4 for the second; the
+    Bit for bit the fancy-indexed form: each regime's power is the same ``pow`` (given an
+    array of its exponent, as numpy's scalar-exponent fast paths, 0.5 -> ``sqrt``, round
+    differently), and w^1 = w and w^0 = 1 exactly (C99 F.9.4.4 for the second; the
     first is x itself, the correctly rounded value), so the regimes with those exponents
     (the fully plastic one, where a sweep spends most of its contacts) need no ``pow``.
     """
@@ -402,8 +420,8 @@ def _power_law(w: NDArray[np.float64], regimes: list[tuple[int, NDArray[np.bool_
             value = part
         elif e == 0.0:
             value = np.ones_like(part)
-        else:
-            value = np.power(part, e)
+        else:  # an array exponent: numpy's power has scalar fast paths (0.5 -> sqrt) that round otherwise
+            value = np.power(part, np.full(part.shape, e))
         out[mask] = coef[r] * value
     return out
 

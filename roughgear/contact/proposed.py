@@ -21,6 +21,7 @@ caller's nominal area (parallel springs add).
 
 from __future__ import annotations
 
+import sys
 from dataclasses import dataclass
 from typing import Literal
 
@@ -30,10 +31,12 @@ from numpy.typing import NDArray
 from roughgear.asperity import AsperityCatalogue, base_diameter, truncated_radius
 from roughgear.contact.laws import (
     REGIME_ELASTIC,
+    REGIME_LIMITS,
     REGIME_ELASTOPLASTIC_1,
     REGIME_ELASTOPLASTIC_2,
     REGIME_PLASTIC,
     Material,
+    ke_coefficients,
     kogut_etsion,
 )
 
@@ -172,6 +175,7 @@ def proposed_curve(
     eq5_factor: int = 1,
     plastic_stiffness: Literal["derivative", "zero"] = "derivative",
     pairs_per_chunk: int = 2_000_000,
+    engine: Literal["auto", "numpy", "compiled"] = "auto",
 ) -> ContactCurve:
     """Load and stiffness of the real asperities against a flat (paper Eq. 10).
 
@@ -191,8 +195,16 @@ def proposed_curve(
     plastic_stiffness : {"derivative", "zero"}
         Fully plastic stiffness convention (reference B.2).
     pairs_per_chunk : int
-        Most (asperity, level) contacts evaluated together (bounds the memory to about
-        100 bytes each); a level is never split between chunks.
+        Most (asperity, level) contacts evaluated together by the numpy path (bounds its
+        memory to about 100 bytes each); a level is never split between chunks.
+    engine : {"auto", "numpy", "compiled"}
+        ``numpy``: vectorised numpy; ``compiled``: the numba kernel
+        (:mod:`roughgear.contact._compiled`), the same numbers bit for bit, without the
+        temporaries; ``auto`` (default): the kernel when numba is already loaded in the
+        process (the in-process chain, which runs the dynamics) or the sweep has more
+        than :data:`COMPILED_FROM_CONTACTS` contacts, where it repays numba's import
+        (about 0.3 s); numpy otherwise (a contact stage job of the default size). The
+        kernel has no branch for an infinitely hard material (always numpy).
 
     Returns
     -------
@@ -229,15 +241,19 @@ def proposed_curve(
     n_touch = int(np.count_nonzero(first < n))
     if n_touch:
         first = first[:n_touch]
-        end = int(catalogue.basin_start[n_touch - 1] + catalogue.basin_size[n_touch - 1])
-        node_label = np.repeat(np.arange(n_touch), catalogue.basin_size[:n_touch])
-        # first level each node is above: k0_n
-        node_first = np.searchsorted(-d, -catalogue.node_height[:end], side="right")
         # contacts per level: asperities with A_i > d_k (first <= k)
         per_level = np.cumsum(np.bincount(first, minlength=n))
-        for levels in _level_chunks(per_level, int(pairs_per_chunk)):
-            _sweep_chunk(catalogue, material, d, levels, first, node_label, node_first,
-                         eq5_factor, plastic_stiffness, load, stiffness, area, counts)
+        if _use_compiled(engine, int(per_level.sum()), material):
+            _compiled_sweep(catalogue, material, d, eq5_factor, plastic_stiffness, load, stiffness,
+                            area, counts)
+        else:
+            end = int(catalogue.basin_start[n_touch - 1] + catalogue.basin_size[n_touch - 1])
+            node_label = np.repeat(np.arange(n_touch), catalogue.basin_size[:n_touch])
+            # first level each node is above: k0_n
+            node_first = np.searchsorted(-d, -catalogue.node_height[:end], side="right")
+            for levels in _level_chunks(per_level, int(pairs_per_chunk)):
+                _sweep_chunk(catalogue, material, d, levels, first, node_label, node_first,
+                             eq5_factor, plastic_stiffness, load, stiffness, area, counts)
     approach = heights[0] - d if catalogue.n_asperities else np.zeros_like(d)
     n_contacts = sum(counts.values())
     load *= scale
@@ -250,6 +266,47 @@ def proposed_curve(
         n_elastoplastic_2=counts[REGIME_ELASTOPLASTIC_2], n_plastic=counts[REGIME_PLASTIC],
         nominal_area=patch * scale, patch_area=patch,
     )
+
+
+#: Contacts of a sweep above which ``engine="auto"`` compiles even without numba loaded: the
+#: numpy path spends about 0.25 us per contact more than the kernel, numba's import 0.3 s.
+COMPILED_FROM_CONTACTS = 1_500_000
+
+
+def _use_compiled(engine: str, contacts: int, material: Material) -> bool:
+    if engine not in ("auto", "numpy", "compiled"):
+        raise ValueError(f"engine must be 'auto', 'numpy' or 'compiled', got {engine!r}")
+    if engine == "numpy" or not np.isfinite(material.hardness):
+        return False
+    if engine == "compiled":
+        return True
+    return "numba" in sys.modules or contacts > COMPILED_FROM_CONTACTS
+
+
+def _compiled_sweep(catalogue: AsperityCatalogue, material: Material, d: NDArray[np.float64],
+                    eq5_factor: int, plastic_stiffness: str, load: NDArray[np.float64],
+                    stiffness: NDArray[np.float64], area: NDArray[np.float64],
+                    counts: dict[int, NDArray[np.int64]]) -> None:
+    """The sweep by :func:`roughgear.contact._compiled.sweep`, with the constants as the numpy
+    path computes them."""
+    from roughgear.contact import _compiled
+
+    if eq5_factor not in (1, 2):
+        raise ValueError(f"eq5_factor must be 1 or 2, got {eq5_factor!r}")
+    coefficients = ke_coefficients(material.hardness_coefficient, plastic_stiffness)
+    e_star = material.effective_modulus
+    yield_ratio = material.hardness_coefficient * material.hardness / (2.0 * e_star)
+    regime_counts = np.zeros((4, d.size), dtype=np.int64)
+    # writeable C arrays, one numba signature (a read-only array read from netCDF would
+    # compile and cache a second specialisation)
+    c = _compiled.kernel_array
+    _compiled.sweep(
+        c(catalogue.height), c(catalogue.basin_start), c(catalogue.basin_size), c(catalogue.node_height), c(d),
+        float(catalogue.spacing_x), float(catalogue.spacing_y), eq5_factor * np.pi, np.pi**2,
+        yield_ratio**2, np.asarray(REGIME_LIMITS, dtype=np.float64), float(e_star),
+        (4.0 / 3.0) * e_star, *coefficients, load, stiffness, area, regime_counts)
+    for code, total in counts.items():
+        total[:] = regime_counts[code]
 
 
 def _level_chunks(per_level: NDArray[np.int64], budget: int) -> list[slice]:

@@ -89,10 +89,59 @@ def test_numeric_and_analytic_stiffness_agree_in_magnitude(rough_curve):
 def test_scaling_to_a_nominal_area_and_chunking_change_nothing_else(rough_curve):
     cat, curve = rough_curve
     flats = curve.flat_height
-    doubled = proposed_curve(cat, STEEL, flats, nominal_area=2 * cat.patch_area, pairs_per_chunk=7)
+    doubled = proposed_curve(cat, STEEL, flats, nominal_area=2 * cat.patch_area, pairs_per_chunk=7,
+                             engine="numpy")
     np.testing.assert_allclose(doubled.load, 2 * curve.load, rtol=1e-12)
     np.testing.assert_allclose(doubled.stiffness, 2 * curve.stiffness, rtol=1e-12)
     np.testing.assert_array_equal(doubled.n_contacts, curve.n_contacts)
+
+
+def _level_by_level(cat, material, flats, **kwargs):
+    """Eq. 10 written plainly: at each level, M_ri of every asperity above the flat
+    (truncated_counts), their contacts (asperity_contact) and the sums in catalogue order."""
+    from roughgear.asperity import truncated_counts
+    from roughgear.contact.proposed import asperity_contact
+
+    load, stiffness, area, contacts = (np.zeros(flats.size) for _ in range(4))
+    for k, d in enumerate(flats):
+        above = np.flatnonzero(cat.height > d)
+        if above.size == 0:
+            continue
+        m_ri = truncated_counts(cat, np.array([d]))[above, 0]
+        response, _, _ = asperity_contact(cat.height[above], m_ri, np.full(above.size, d), cat.spacing_x,
+                                          cat.spacing_y, material, **kwargs)
+        for i in range(above.size):  # sequential, as numpy.bincount sums
+            load[k] += response.load[i]
+            stiffness[k] += response.stiffness[i]
+            area[k] += response.area[i]
+        contacts[k] = np.count_nonzero(response.regime >= 0)
+    return load, stiffness, area, contacts
+
+
+@pytest.mark.parametrize("material", [STEEL, Material.from_bodies(210e9, 0.3, 210e9, 0.3, 0.15e9),
+                                      Material.from_bodies(130e9, 0.27, 210e9, 0.3, 6.84e9)],
+                         ids=["steel", "soft", "hard"])
+@pytest.mark.parametrize("options", [{}, {"eq5_factor": 2, "plastic_stiffness": "zero"}], ids=["eq5-1", "eq5-2"])
+def test_both_engines_give_the_level_by_level_sums_bit_for_bit(material, options):
+    spec = SurfaceSpec(2.42, 3e-10, 6.4e-4, 96)
+    cat = build_catalogue(surface_height(spec, 11, 2), spec.spacing)
+    flats = approach_levels(cat.height[0], 120)
+    plain = _level_by_level(cat, material, flats, **options)
+    curves = [proposed_curve(cat, material, flats, engine="compiled", **options),
+              proposed_curve(cat, material, flats, engine="numpy", **options),
+              proposed_curve(cat, material, flats, engine="numpy", pairs_per_chunk=50, **options)]
+    for curve in curves:
+        for got, expected in zip((curve.load, curve.stiffness, curve.real_area, curve.n_contacts), plain):
+            np.testing.assert_array_equal(got, expected)
+    for field in curves[0].__dataclass_fields__:
+        for other in curves[1:]:
+            np.testing.assert_array_equal(getattr(other, field), getattr(curves[0], field))
+
+
+def test_an_unknown_engine_is_refused(rough_curve):
+    cat, curve = rough_curve
+    with pytest.raises(ValueError, match="engine must be 'auto', 'numpy' or 'compiled'"):
+        proposed_curve(cat, STEEL, curve.flat_height, engine="fortran")
 
 
 def test_approach_levels_resolve_first_contact_and_end_on_the_mean_plane():

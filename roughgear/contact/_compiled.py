@@ -1,0 +1,135 @@
+"""Compiled kernel of the proposed contact sweep (paper Eqs. 5-8 and 10), numba.
+
+:func:`sweep` is :func:`roughgear.contact.proposed.proposed_curve`'s numpy path written as
+one loop over the asperities and their contacts: the same floating-point operations in
+the same order (no fast-math, no fused multiply-adds), the same libm ``sqrt``, ``acos`` and
+``pow``, and each level's sums taken over the asperities in catalogue order as
+``numpy.bincount`` takes them, so both paths give the same bits
+(``tests/contact/test_proposed.py``). What it saves is the temporaries: the numpy path
+materialises about twenty arrays of the contacts' size, this kernel none.
+
+Imported only when the compiled path runs (numba's import costs about 0.3 s, more than a
+small sweep takes), with its machine code cached on disk (``cache=True``).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+def kernel_array(array: np.ndarray) -> np.ndarray:
+    """The array as the kernels are compiled for: C-contiguous and writeable (a copy if not)."""
+    return np.require(array, requirements=("C", "W"))
+
+
+# regime codes of roughgear.contact.laws (REGIME_NONE, REGIME_ELASTIC .. REGIME_PLASTIC)
+_NONE, _ELASTIC, _EP1, _EP2, _PLASTIC = -1, 0, 1, 2, 3
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _power(w, coefficient, exponent):
+    """coefficient * w ** exponent; w^1 = w and w^0 = 1 exactly (as numpy's pow gives)."""
+    if exponent == 1.0:
+        return coefficient * w
+    if exponent == 0.0:
+        return coefficient * 1.0
+    return coefficient * w**exponent
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _count_at_least(flats, h, lo, hi):
+    """Number of the decreasing ``flats`` >= h, searched in [lo, hi)."""
+    while lo < hi:
+        mid = (lo + hi) >> 1
+        if flats[mid] >= h:
+            lo = mid + 1
+        else:
+            hi = mid
+    return lo
+
+
+@numba.njit(cache=True, error_model="numpy")
+def sweep(heights, basin_start, basin_size, node_height, flats, spacing_x, spacing_y, eq5_pi, pi_squared,
+          yield_squared, limits, effective_modulus, four_thirds_modulus, area_coef, area_exp, load_coef,
+          load_exp, stiff_coef, stiff_exp, load, stiffness, area, counts):
+    """Sum the contacts of every asperity at every flat height into the outputs.
+
+    Parameters
+    ----------
+    heights, basin_start, basin_size, node_height : ndarray
+        The catalogue (peaks highest first, basins contiguous in ``node_height``).
+    flats : ndarray, shape (n,)
+        Flat heights d, m, decreasing.
+    spacing_x, spacing_y : float
+        Grid spacings, m.
+    eq5_pi, pi_squared, yield_squared : float
+        ``eq5_factor * pi``, ``pi ** 2`` and ``(K H / 2 E*) ** 2`` as Python computes them.
+    limits : ndarray, shape (3,)
+        Upper w of the elastic, EP1 and EP2 regimes.
+    effective_modulus, four_thirds_modulus : float
+        E* and ``(4 / 3) * E*``, Pa.
+    area_coef, area_exp, load_coef, load_exp, stiff_coef, stiff_exp : ndarray, shape (4,)
+        The Kogut-Etsion fits per regime (:func:`roughgear.contact.laws.kogut_etsion_ratios`).
+    load, stiffness, area : ndarray, shape (n,)
+        Zeroed outputs, N, N/m, m^2 (on the generated patch).
+    counts : ndarray of int64, shape (4, n)
+        Zeroed contact counts per regime.
+    """
+    n = flats.shape[0]
+    hist = np.zeros(n + 1, dtype=np.int64)
+    # k0(h) = number of flats >= h, from a guess on a uniform table of 4 n height bins
+    # corrected by a walk to the exact count (the walk's invariant makes it exact whatever
+    # the guess; the guess makes it short where the nodes are, low on the surface)
+    lowest, top = flats[n - 1], flats[0]
+    bins = 4 * n
+    scale = bins / (top - lowest) if top > lowest else 0.0
+    guess = np.empty(bins + 1, dtype=np.int64)
+    for b in range(bins + 1):
+        guess[b] = _count_at_least(flats, lowest + (b + 0.5) / scale if scale > 0.0 else top, 0, n)
+    for i in range(heights.shape[0]):
+        a = heights[i]
+        first = _count_at_least(flats, a, 0, n)  # the first level below the peak
+        if first == n:
+            break  # this and every lower peak touch no flat
+        for k in range(first, n + 1):
+            hist[k] = 0
+        start = basin_start[i]
+        for node in range(start, start + basin_size[i]):
+            h = node_height[node]
+            if h <= lowest:
+                continue  # above no flat (k0 = n): counts nowhere
+            b = int((h - lowest) * scale)
+            k = guess[min(max(b, 0), bins)]
+            while k > 0 and flats[k - 1] < h:
+                k -= 1
+            while k < n and flats[k] >= h:
+                k += 1
+            hist[k] += 1
+        m_ri = 0
+        pi_squared_a = pi_squared * a
+        for k in range(first, n):
+            m_ri += hist[k]
+            r_t = math.sqrt(m_ri * spacing_x * spacing_y / math.pi)  # Eq. 6
+            d = flats[k]
+            l_i = eq5_pi * r_t / math.acos(d / a)  # Eq. 5
+            l_sq = l_i * l_i
+            radius = l_sq / pi_squared_a
+            delta_c = yield_squared * l_sq / a  # Eq. 7
+            w = (a - d) / delta_c
+            if not w > 0.0:
+                continue  # no contact (an interference lost to rounding): adds zeros
+            if w <= limits[0]:
+                code = _ELASTIC
+            elif w <= limits[1]:
+                code = _EP1
+            elif w <= limits[2]:
+                code = _EP2
+            else:
+                code = _PLASTIC
+            root = math.sqrt(radius * delta_c)
+            area[k] += math.pi * radius * delta_c * _power(w, area_coef[code], area_exp[code])
+            load[k] += four_thirds_modulus * root * delta_c * _power(w, load_coef[code], load_exp[code])
+            stiffness[k] += effective_modulus * root * _power(w, stiff_coef[code], stiff_exp[code])
+            counts[code, k] += 1
