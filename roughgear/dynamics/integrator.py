@@ -446,6 +446,27 @@ def _search(grid, x):
 
 
 @numba.njit(inline="always", **_JIT)
+def _hunt(grid, x, start):
+    """:func:`_search`'s cell and fraction, found by walking from cell ``start``.
+
+    The cell is the number of interior nodes grid[1..n-2] at or below x, the binary
+    search's answer (0 for a NaN x), reached from a guess: the previous stage's cell, one
+    or two nodes away when the deflection moves by a fraction of a step. The fraction is
+    the same expression as :func:`_search`'s, so both give the same numbers.
+    """
+    last = grid.shape[0] - 2
+    lo = start
+    if not x == x:
+        lo = 0
+    else:
+        while lo < last and grid[lo + 1] <= x:
+            lo += 1
+        while lo > 0 and grid[lo] > x:
+            lo -= 1
+    return lo, (x - grid[lo]) / (grid[lo + 1] - grid[lo])
+
+
+@numba.njit(inline="always", **_JIT)
 def _grid_cell(grid, x, uniform, inverse_step):
     """Cell index and fraction, clamped to [0, 1], of x on a grid: direct on a uniform grid,
     searched otherwise (takes an array: off the hot path only)."""
@@ -577,6 +598,10 @@ def _run(y0, force_prev0, model, lookup, grid, plan, samples, record):
     kpair = np.zeros(n_cand)
     cell_i = np.zeros(n_cand, dtype=np.int64)
     cell_a = np.zeros(n_cand)
+    # deflection cells of the last look-up (the mesh's, and each pair's with separations):
+    # the start of the next search on a non-uniform deflection grid
+    mesh_cell = 0
+    pair_cell = np.zeros(n_cand, dtype=np.int64)
     sep = np.zeros(n_cand)  # e_j of the pairs at the current stage position
     e_min = 0.0  # smallest e_j in contact (0 without separations)
     e_min0 = 0.0
@@ -715,7 +740,8 @@ def _run(y0, force_prev0, model, lookup, grid, plan, samples, record):
                                     if t_def_uniform:
                                         jd, bd = _uniform_cell(dj * t_def_inv, n_tdef)
                                     else:
-                                        jd, bd = _search(tdef, dj)
+                                        jd, bd = _hunt(tdef, dj, pair_cell[j])
+                                        pair_cell[j] = jd
                                     ip = cell_i[j]
                                     ap = cell_a[j]
                                     f0 = tforce[ip, jd] + bd * (tforce[ip, jd + 1] - tforce[ip, jd])
@@ -729,7 +755,8 @@ def _run(y0, force_prev0, model, lookup, grid, plan, samples, record):
                             if t_def_uniform:
                                 jd, bd = _uniform_cell(lam * t_def_inv, n_tdef)
                             else:
-                                jd, bd = _search(tdef, lam)
+                                jd, bd = _hunt(tdef, lam, mesh_cell)
+                                mesh_cell = jd
                             for j in range(n_pairs):
                                 ip = cell_i[j]
                                 ap = cell_a[j]
