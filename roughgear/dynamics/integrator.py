@@ -602,6 +602,7 @@ def _run(y0, force_prev0, model, lookup, grid, plan, samples, record):
     # the start of the next search on a non-uniform deflection grid
     mesh_cell = 0
     pair_cell = np.zeros(n_cand, dtype=np.int64)
+    hunt_row = np.zeros(n_cand, dtype=np.int64)
     sep = np.zeros(n_cand)  # e_j of the pairs at the current stage position
     e_min = 0.0  # smallest e_j in contact (0 without separations)
     e_min0 = 0.0
@@ -629,6 +630,11 @@ def _run(y0, force_prev0, model, lookup, grid, plan, samples, record):
             for j in range(n_cand - 1, 0, -1):
                 fprev[j] = fprev[j - 1]
             fprev[0] = 0.0
+        if separations:
+            # the hunting-period row of each pair, fixed over the period (one integer
+            # modulo per pair and period, not per stage)
+            for j in range(n_cand):
+                hunt_row[j] = (first_period + period - j) % n_hunt
         sum_x = 0.0
         sum_y = 0.0
         for seg in range(2):
@@ -702,7 +708,7 @@ def _run(y0, force_prev0, model, lookup, grid, plan, samples, record):
                                 else:
                                     ie, ae = _search(epos, sj)
                                 ae = min(max(ae, 0.0), 1.0)
-                                row = (first_period + period - j) % n_hunt
+                                row = hunt_row[j]
                                 ej = etab[row, ie] + ae * (etab[row, ie + 1] - etab[row, ie])
                                 sep[j] = ej
                                 if ej < e_min:
@@ -893,6 +899,12 @@ def _evaluate_separated(samples, model, lookup, out):
     minv, kb, cb, b, load = _diagonals(model)
     n_tdef = tdef.shape[0]
     n_hunt = etab.shape[0]
+    n_cand = 1
+    for io in range(samples.pairs_in_contact.shape[0]):
+        n_cand = max(n_cand, samples.pairs_in_contact[io])
+    cells = np.zeros(n_cand, dtype=np.int64)  # each pair's last deflection cell
+    rows = np.zeros(n_cand, dtype=np.int64)  # each pair's hunting-period row in ``period``
+    period = -1
     for io in range(samples.displacement.shape[0]):
         x = _tuple6(samples.displacement[io])
         v = _tuple6(samples.velocity[io])
@@ -903,10 +915,14 @@ def _evaluate_separated(samples, model, lookup, out):
         ktan = 0.0
         e_min = np.inf
         n_pairs = samples.pairs_in_contact[io]
+        if samples.period[io] != period:  # one integer modulo per pair and period
+            period = samples.period[io]
+            for j in range(n_cand):
+                rows[j] = (period - j) % n_hunt
         for j in range(n_pairs):
             sj = model.s_A + u + j * model.base_pitch
             ie, ae = _grid_cell(epos, sj, lookup.separation_uniform, lookup.separation_inverse_step)
-            row = (samples.period[io] - j) % n_hunt
+            row = rows[j]
             ej = etab[row, ie] + ae * (etab[row, ie + 1] - etab[row, ie])
             e_min = min(e_min, ej)
             dj = lam - ej
@@ -914,7 +930,8 @@ def _evaluate_separated(samples, model, lookup, out):
                 if lookup.deflection_uniform:
                     jd, bd = _uniform_cell(dj * lookup.deflection_inverse_step, n_tdef)
                 else:
-                    jd, bd = _search(tdef, dj)
+                    jd, bd = _hunt(tdef, dj, cells[j])
+                    cells[j] = jd
                 bt = min(bd, 1.0)
                 ip, ap = _grid_cell(tpos, sj, lookup.position_uniform, lookup.position_inverse_step)
                 fj, kj = _force_and_tangent(tforce, ttan, ip, ap, jd, bd, bt)
@@ -956,6 +973,7 @@ def _evaluate(samples, model, lookup, out):
     c_m = model.mesh_damping
     n_tpos = tpos.shape[0]
     n_tdef = tdef.shape[0]
+    cell = 0  # the last sample's deflection cell, the start of the next search
     for io in range(out_x.shape[0]):
         x = _tuple6(out_x[io])
         v = _tuple6(out_v[io])
@@ -970,7 +988,8 @@ def _evaluate(samples, model, lookup, out):
             if lookup.deflection_uniform:
                 jd, bd = _uniform_cell(lam * lookup.deflection_inverse_step, n_tdef)
             else:
-                jd, bd = _search(tdef, lam)
+                jd, bd = _hunt(tdef, lam, cell)
+                cell = jd
             bt = min(bd, 1.0)  # tangent: held at the last node above the table
             for j in range(n_pairs):
                 sj = s_a + u + j * p_b
