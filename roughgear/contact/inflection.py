@@ -114,12 +114,35 @@ def log_curvature(
     grid = np.linspace(x[0], x[-1], count)
     step = grid[1] - grid[0]
     resampled = np.interp(grid, x, y)
-    # imported here: scipy.signal takes about 1.4 s to import, and every contact job (and
-    # each stage that reads contact files) would pay it at start-up
-    from scipy.signal import savgol_filter
+    return grid, savgol_second_derivative(resampled, window, step)
 
-    curvature = savgol_filter(resampled, window, polyorder=3, deriv=2, delta=step, mode="interp")
-    return grid, curvature
+
+def savgol_second_derivative(values: NDArray[np.float64], window: int, step: float) -> NDArray[np.float64]:
+    """Second derivative by a cubic Savitzky-Golay filter, ``mode="interp"``.
+
+    ``scipy.signal.savgol_filter(values, window, polyorder=3, deriv=2, delta=step,
+    mode="interp")`` in numpy alone: the least-squares cubic over each window of ``window``
+    (odd) samples, its second derivative at the centre (the filter's coefficients applied
+    by convolution); within ``window // 2`` of either end the cubic fitted to the first
+    or last window (``numpy.polyfit``), differentiated at each sample. The same algorithm
+    as scipy's, to rounding (``tests/contact/test_inflection.py``). Written out because
+    importing ``scipy.signal`` takes 1.3-2 s, which every contact job paid for a
+    seven-line filter.
+    """
+    y = np.asarray(values, dtype=np.float64)
+    n, half = y.size, window // 2
+    if window % 2 != 1 or window < 5 or window > n:
+        raise ValueError(f"window = {window!r}: allowed an odd length from 5 to the {n} samples")
+    offsets = np.arange(-half, half + 1, dtype=np.float64)[::-1]  # scipy's "conv" ordering
+    basis = offsets ** np.arange(4).reshape(-1, 1)  # (4, window)
+    unit = np.zeros(4)
+    unit[2] = 2.0 / step**2  # 2! / delta^2 picks the second derivative
+    coefficients = np.linalg.lstsq(basis, unit, rcond=None)[0]
+    out = np.convolve(y, coefficients, mode="same")
+    for start, first, last in ((0, 0, half), (n - window, n - half, n)):
+        cubic = np.polyder(np.polyfit(np.arange(window, dtype=np.float64), y[start:start + window], 3), 2)
+        out[first:last] = np.polyval(cubic, np.arange(first - start, last - start, dtype=np.float64)) / step**2
+    return out
 
 
 def _lobes(

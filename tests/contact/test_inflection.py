@@ -115,3 +115,23 @@ def test_traditional_t1_curve_has_none(dimension, roughness, plastic_stiffness, 
 def test_user_errors(kwargs, name):
     with pytest.raises(ConfigError, match=name):
         inflection_points(**kwargs)
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_the_numpy_savitzky_golay_filter_is_scipys(seed):
+    """savgol_second_derivative replaces scipy.signal.savgol_filter (cubic, second
+    derivative, mode="interp") to rounding, edges included."""
+    from scipy.signal import savgol_filter
+
+    from roughgear.contact.inflection import savgol_second_derivative
+
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(9, 400))
+    window = min(2 * int(rng.integers(2, 40)) + 1, n - (1 - n % 2))
+    values = np.cumsum(rng.normal(size=n)) * 10.0 ** rng.uniform(-3, 3)
+    step = 10.0 ** rng.uniform(-3, 0)
+    expected = savgol_filter(values, window, polyorder=3, deriv=2, delta=step, mode="interp")
+    got = savgol_second_derivative(values, window, step)
+    np.testing.assert_allclose(got, expected, rtol=0, atol=1e-12 * np.max(np.abs(expected)))
+    with pytest.raises(ValueError, match="odd length"):
+        savgol_second_derivative(values, 4, step)
