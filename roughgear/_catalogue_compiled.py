@@ -72,33 +72,15 @@ def ascent(z, dr, dc):
     off = np.empty(8, dtype=np.int64)
     for q in range(8):
         off[q] = dr[q] * nx + dc[q]
-    o0, o1, o2, o3, o4, o5, o6, o7 = off[0], off[1], off[2], off[3], off[4], off[5], off[6], off[7]
     for r in range(1, ny - 1):
         row = r * nx
         for node in range(row + 1, row + nx - 1):
-            best = flat[node + o0]
-            step = o0
-            v = flat[node + o1]
-            if v > best:
-                best, step = v, o1
-            v = flat[node + o2]
-            if v > best:
-                best, step = v, o2
-            v = flat[node + o3]
-            if v > best:
-                best, step = v, o3
-            v = flat[node + o4]
-            if v > best:
-                best, step = v, o4
-            v = flat[node + o5]
-            if v > best:
-                best, step = v, o5
-            v = flat[node + o6]
-            if v > best:
-                best, step = v, o6
-            v = flat[node + o7]
-            if v > best:
-                best, step = v, o7
+            best = flat[node + off[0]]
+            step = off[0]
+            for q in range(1, 8):
+                v = flat[node + off[q]]
+                if v > best:
+                    best, step = v, off[q]
             higher = best > flat[node]
             parent[node] = node + step if higher else node
             peak[node] = not higher and flat[node] > best

@@ -1,4 +1,4 @@
-"""Session-wide set-up: the compiled dynamics kernel is built once per test run.
+"""Session-wide set-up: the compiled kernels (dynamics, contact sweep, catalogue) are built once per test run.
 
 The RK4 kernel of :mod:`roughgear.dynamics.integrator` is compiled by numba on its first
 call (tens of seconds from cold) and cached on disk beside its source (about two seconds
@@ -23,7 +23,8 @@ _WARM_UP: dict[str, float | str] = {}
 
 def warm_up_dynamics() -> float:
     """Compile (or load from numba's cache) the integrator for both mesh couplings, and
-    the table coupling with flank deviations (the model variants' jobs).
+    the table coupling with flank deviations (the model variants' jobs), and the kernels
+    of the contact sweep and the asperity catalogue.
 
     Runs one mesh period of a small linear-law system through the public API, so every
     kernel ``simulate`` uses gets compiled with the argument types the tests give it.
@@ -45,6 +46,16 @@ def warm_up_dynamics() -> float:
         simulate(system, 1000.0, coupling=coupling, mesh_periods_discard=0, mesh_periods_record=1)
     flat = PairSeparation(positions, np.zeros((hunting_period(35, 34), positions.size)), 35, 34)
     simulate(system, 1000.0, separation=flat, mesh_periods_discard=0, mesh_periods_record=1)
+    # the contact sweep's and the catalogue's kernels, which every chain job (map part,
+    # sensitivity batch) of the session's workflow run loads
+    from roughgear.asperity import build_catalogue
+    from roughgear.contact.laws import Material
+    from roughgear.contact.proposed import approach_levels, proposed_curve
+
+    bumps = np.sin(np.linspace(0.0, 12.0, 24))[:, None] * np.cos(np.linspace(0.0, 9.0, 20))[None, :] * 1e-6
+    catalogue = build_catalogue(bumps, 1e-6, engine="compiled")
+    proposed_curve(catalogue, Material.from_bodies(210e9, 0.3, 210e9, 0.3, 1e9),
+                   approach_levels(float(catalogue.height[0]), 5), engine="compiled")
     return time.perf_counter() - start
 
 

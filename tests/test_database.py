@@ -114,6 +114,10 @@ def write_quasi_static(path, surface):
 
 
 def write_dynamics(path, surface, seed, op):
+    dynamics_dataset(surface, seed, op).to_netcdf(path, engine="netcdf4")
+
+
+def dynamics_dataset(surface, seed, op):
     torque, speed = OPERATING_POINTS[op]
     scalar = {"rms_acceleration": (rms_of(surface, seed, op), "m s-2"),
               "peak_to_peak_acceleration": (5.0 * rms_of(surface, seed, op), "m s-2"),
@@ -132,7 +136,7 @@ def write_dynamics(path, surface, seed, op):
                "steady_state_reached": np.int64(1), "static_mesh_force": torque / 0.0634,
                "contact_loss_steps": np.int64(0), "fraction_beyond_contact_curve": 0.0},
     )
-    ds.to_netcdf(path, engine="netcdf4")
+    return ds
 
 
 def map_datasets():
@@ -440,15 +444,15 @@ def test_a_variant_s_runs_join_the_paper_s_rows_and_give_the_sidebands(inputs, t
     for op in OPERATING_POINTS:
         path = root / "dynamics" / "grade5" / "seed0" / f"{op}.nc"
         path.parent.mkdir(parents=True, exist_ok=True)
-        write_dynamics(path, "grade5", 0, op)
-        with xr.open_dataset(path) as ds:
-            run = ds.load()
+        # built in memory and written once: the earlier read, unlink and rewrite of each
+        # file failed once in a fresh clone with "NetCDF: HDF error" on opening the next
+        # file (HDF5 tracks open files by inode, and an unlinked file's inode is reused)
+        run = dynamics_dataset("grade5", 0, op)
         run["sideband_amplitude"] = (("mesh_harmonic", "shaft_order"), np.arange(12.0).reshape(2, 6))
         run["static_transmission_error_p2p"] = ((), 2.5e-5)
         run = run.assign_coords(mesh_harmonic=[1, 2], shaft_order=[-3, -2, -1, 1, 2, 3])
         run.attrs["teeth_driving"] = 35
-        path.unlink()
-        run.to_netcdf(path)
+        run.to_netcdf(path, engine="netcdf4")
         files.append(path)
     contact = root / "contact" / "grade5" / "seed0.nc"
     contact.parent.mkdir(parents=True)
