@@ -26,6 +26,7 @@ then uniform and the tables are exact for any number of slices of equal width.
 from __future__ import annotations
 
 import math
+import sys
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from functools import cached_property, lru_cache
@@ -260,8 +261,25 @@ def pair_force_table(law: PairLaw, deflection_grid: NDArray[np.float64]) -> NDAr
 
     Beyond the law's largest force the pair continues linearly with its last tangent
     stiffness (so the table covers any deflection of the grid at every position).
+
+    Where numba is already loaded (the in-process chain) the rows are inverted by
+    :func:`roughgear._mesh_compiled.invert_rows`, the same numbers as the loop of
+    ``numpy.interp`` below without a call per position.
     """
     d = np.asarray(deflection_grid, dtype=np.float64)
+    if "numba" in sys.modules and np.all(np.diff(d) > 0):
+        from roughgear._mesh_compiled import invert_rows
+
+        table = np.empty((law.position.size, d.size))
+        invert_rows(d, np.ascontiguousarray(law.deflection, dtype=np.float64),
+                    np.ascontiguousarray(law.force, dtype=np.float64),
+                    np.ascontiguousarray(law.tangent_stiffness[:, -1], dtype=np.float64), table)
+        return table
+    return _pair_force_rows(law, d)
+
+
+def _pair_force_rows(law: PairLaw, d: NDArray[np.float64]) -> NDArray[np.float64]:
+    """:func:`pair_force_table` by one ``numpy.interp`` per position."""
     table = np.empty((law.position.size, d.size))
     for row in range(law.position.size):  # one monotone inversion per position (~200)
         defl, force = law.deflection[row], law.force

@@ -201,3 +201,27 @@ def test_hertz_half_width_of_lambda_c_against_reference_numbers():
     assert hertz[0, 0] * scale == pytest.approx(1.40e-4, rel=0.01)
     assert printed[0, 0] * scale == pytest.approx(1.04e-7, rel=0.01)
     assert mesh.curvature_coefficient(g, np.array([g.s_C]), force, 1e-3, 210e9, 0.3)[0, 0] == 1.0
+
+
+def test_the_compiled_law_inversion_is_numpys_row_by_row():
+    """pair_force_table's kernel (where numba is loaded) equals one numpy.interp per row:
+    nodes hit exactly, repeated law deflections, grid points below the law and beyond it."""
+    pytest.importorskip("numba")
+    from roughgear._mesh_compiled import invert_rows
+
+    rng = np.random.default_rng(5)
+    n, k = 17, 60
+    force = np.concatenate([[0.0], np.geomspace(1e-3, 3e4, k - 1)])
+    deflection = np.cumsum(rng.uniform(0.0, 2e-7, (n, k)), axis=1)
+    deflection[:, 0] = 0.0
+    deflection[3, 10:13] = deflection[3, 10]  # a flat stretch of the law
+    tangent = rng.uniform(1e8, 1e9, (n, k))
+    law = mesh.PairLaw(position=np.linspace(0.0, 1e-2, n), force=force, deflection=deflection,
+                       tangent_stiffness=tangent, contact_stiffness=tangent, linear_compliance=np.ones(n))
+    grid = np.unique(np.concatenate([[0.0], np.geomspace(1e-9, 2.0 * deflection.max(), 300),
+                                     deflection[5, ::7], deflection[3, 10:13]]))
+    expected = mesh._pair_force_rows(law, grid)
+    got = np.empty_like(expected)
+    invert_rows(grid, law.deflection, law.force, np.ascontiguousarray(law.tangent_stiffness[:, -1]), got)
+    np.testing.assert_array_equal(got, expected)
+    np.testing.assert_array_equal(mesh.pair_force_table(law, grid), expected)
