@@ -79,6 +79,14 @@ def sweep(heights, basin_start, basin_size, node_height, flats, spacing_x, spaci
     """
     n = flats.shape[0]
     hist = np.zeros(n + 1, dtype=np.int64)
+    # r_t of every node count a basin can reach (Eq. 6, the same expression per count): a
+    # look-up per contact instead of two products, a division and a square root
+    largest = 0
+    for i in range(basin_size.shape[0]):
+        largest = max(largest, basin_size[i])
+    radius_of_count = np.empty(largest + 1)
+    for m in range(largest + 1):
+        radius_of_count[m] = math.sqrt(m * spacing_x * spacing_y / math.pi)
     # k0(h) = number of flats >= h, from a guess on a uniform table of 4 n height bins
     # corrected by a walk to the exact count (the walk's invariant makes it exact whatever
     # the guess; the guess makes it short where the nodes are, low on the surface)
@@ -111,7 +119,7 @@ def sweep(heights, basin_start, basin_size, node_height, flats, spacing_x, spaci
         pi_squared_a = pi_squared * a
         for k in range(first, n):
             m_ri += hist[k]
-            r_t = math.sqrt(m_ri * spacing_x * spacing_y / math.pi)  # Eq. 6
+            r_t = radius_of_count[m_ri]  # Eq. 6
             d = flats[k]
             l_i = eq5_pi * r_t / math.acos(d / a)  # Eq. 5
             l_sq = l_i * l_i
