@@ -6,7 +6,9 @@ kernel walks each row's nodes once along the increasing grid (a merge, instead o
 ``numpy.interp`` call per position) and evaluates numpy's own expressions
 (``numpy/_core/src/multiarray/compiled_base.c``, ``arr_interp``: the node value where the
 grid hits a node, ``slope * (x - x_j) + y_j`` otherwise, retried from the right node where
-that is NaN), so both give the same bits (``tests/test_mesh.py``).
+that is NaN), so both give the same bits (``tests/test_mesh.py``) where numpy's C code keeps
+the multiply and the add apart, as its x86-64 builds do (a build that fuses them, possible
+on aarch64, differs in the last bit).
 
 Imported only where numba is already loaded (the in-process chain); machine code cached
 on disk.

@@ -113,7 +113,8 @@ def interp_shared_grid(x: NDArray[np.float64], xp: NDArray[np.float64],
     Every row of ``fp`` is tabulated on the same increasing ``xp``, so the cell of each ``x``
     is found once. The arithmetic is numpy's own (``numpy/_core/src/multiarray/compiled_base.c``,
     ``arr_interp``): ``slope * (x - xp[j]) + fp[j]``, retried from the right node where that is
-    NaN, ``fp[j]`` where ``x == xp[j]``, and the end values outside ``[xp[0], xp[-1]]``.
+    NaN, ``fp[j]`` where ``x == xp[j]``, and the end values outside ``[xp[0], xp[-1]]``
+    (bit for bit where numpy's C code does not fuse the multiply and the add, as on x86-64).
 
     Parameters
     ----------

@@ -529,7 +529,9 @@ class MeshTables:
     mesh : dict of str to MeshTable
         Load sharing and mesh stiffness of every model over (cycle position, force),
         computed when first read (the in-process chain's dynamics need only the pair
-        tables, so a chain point never pays for the load-sharing solve).
+        tables, so a chain point never pays for the load-sharing solve); a deflection grid
+        too short for the largest force is refused then (the mesh stage reads it before it
+        writes its file).
     iso : ISO6336Stiffness
         ISO 6336-1 Method B stiffness of the pair (the independent check), computed when
         first read.
@@ -695,8 +697,9 @@ def _slice_compliance(geometry: GearGeometry, n_positions: int, slice_width: flo
     """The tooth and foundation compliance of one slice at ``n_positions`` positions over
     [s_A, s_E] (:func:`~roughgear.gear.tooth_stiffness.pair_compliance`).
 
-    It depends on the gear pair only, so the points of an in-process study (the maps, the
-    global sensitivity analysis) share one computation; the arrays are read-only.
+    It depends on the gear pair, its material and the slice width only (not on the surface),
+    so the points of an in-process study (the maps, the global sensitivity analysis) share
+    one computation; the arrays are read-only.
     """
     positions = np.linspace(geometry.s_A, geometry.s_E, n_positions)
     compliance = pair_compliance(

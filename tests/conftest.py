@@ -90,7 +90,8 @@ def _compile_dynamics_once(request):
 def pytest_terminal_summary(terminalreporter):
     if "seconds" in _WARM_UP:
         terminalreporter.write_line(
-            f"dynamics kernel compiled or loaded from numba's cache once, in {_WARM_UP['seconds']:.1f} s "
+            f"compiled kernels (dynamics, sweep, catalogue) built or loaded from numba's cache once, in "
+            f"{_WARM_UP['seconds']:.1f} s "
             "(session set-up, tests/conftest.py)")
     elif "error" in _WARM_UP:
         terminalreporter.write_line(f"dynamics kernel warm-up failed: {_WARM_UP['error']}")

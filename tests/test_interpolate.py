@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from roughgear.interpolate import interp_last_axis, interp_rows, interp_rows_last_axis, interp_shared_grid
+from .host import assert_same, unfused_interp
 
 
 def _grid(rng, m, ties):
@@ -24,7 +25,11 @@ def test_interp_shared_grid_is_numpys_interp_row_by_row(seed):
         fp[3, -1] = np.nan
     x = np.concatenate([rng.uniform(-1.0, 11.0, 50), xp, [np.nan, -np.inf, np.inf]])
     expected = np.stack([np.interp(x, xp, row) for row in fp])
-    np.testing.assert_array_equal(interp_shared_grid(x, xp, fp), expected)
+    finite = np.isfinite(expected)
+    np.testing.assert_array_equal(np.isfinite(interp_shared_grid(x, xp, fp)), finite)
+    # numpy's own C code, bit for bit where it keeps the multiply and the add apart
+    assert_same(interp_shared_grid(x, xp, fp)[finite], expected[finite], unfused_interp())
+    np.testing.assert_array_equal(interp_shared_grid(x, xp, fp)[~finite], expected[~finite])
 
 
 @pytest.mark.parametrize("clamp", [True, False])

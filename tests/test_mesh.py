@@ -15,6 +15,8 @@ from roughgear.stages.contact import contact_job
 from roughgear.stages.mesh import mesh_job, quasi_static_job
 from roughgear.stages.surfaces import surface_job
 
+from .host import assert_same, unfused_interp
+
 from .test_config import ROOT
 
 TABLE1 = GearPair(35, 34, 4e-3, math.radians(25), 0.2565, 0.2596, 35e-3)
@@ -223,5 +225,6 @@ def test_the_compiled_law_inversion_is_numpys_row_by_row():
     expected = mesh._pair_force_rows(law, grid)
     got = np.empty_like(expected)
     invert_rows(grid, law.deflection, law.force, np.ascontiguousarray(law.tangent_stiffness[:, -1]), got)
-    np.testing.assert_array_equal(got, expected)
-    np.testing.assert_array_equal(mesh.pair_force_table(law, grid), expected)
+    exact = unfused_interp()  # numpy.interp without fused multiply-adds (tests/host.py)
+    assert_same(got, expected, exact)
+    assert_same(mesh.pair_force_table(law, grid), expected, exact)

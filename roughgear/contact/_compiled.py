@@ -8,6 +8,11 @@ the same order (no fast-math, no fused multiply-adds), the same libm ``sqrt``, `
 (``tests/contact/test_proposed.py``). What it saves is the temporaries: the numpy path
 materialises about twenty arrays of the contacts' size, this kernel none.
 
+One host caveat: on a CPU with AVX-512 numpy evaluates ``arccos`` and ``power`` by Intel's
+SVML, which is not correctly rounded, while this kernel calls the C library; there the two
+paths agree to the last bits of a few contacts, not bit for bit (the tests check which
+kind of host they run on). This project's machines (AMD EPYC, x86-64-v3) have no AVX-512.
+
 Imported only when the compiled path runs (numba's import costs about 0.3 s, more than a
 small sweep takes), with its machine code cached on disk (``cache=True``).
 """

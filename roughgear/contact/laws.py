@@ -423,7 +423,7 @@ def _power_law(w: NDArray[np.float64], regimes: list[tuple[int, NDArray[np.bool_
         else:  # an array exponent: numpy's power has scalar fast paths (0.5 -> sqrt) that round otherwise
             value = np.power(part, np.full(part.shape, e))
         out[mask] = coef[r] * value
-    return out
+    return out[()] if out.ndim == 0 else out  # a scalar w gives a numpy scalar, as before
 
 
 def kogut_etsion(

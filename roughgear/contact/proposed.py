@@ -230,6 +230,8 @@ def proposed_curve(
         raise ValueError(f"nominal_area must be > 0 m^2, got {nominal_area!r}")
     if pairs_per_chunk < 1:
         raise ValueError(f"pairs_per_chunk must be >= 1, got {pairs_per_chunk!r}")
+    if engine not in ("auto", "numpy", "compiled"):
+        raise ValueError(f"engine must be 'auto', 'numpy' or 'compiled', got {engine!r}")
     n = d.size
     load, stiffness, area = (np.zeros(n) for _ in range(3))
     counts = {code: np.zeros(n, dtype=np.int64) for code in
@@ -274,8 +276,6 @@ COMPILED_FROM_CONTACTS = 1_500_000
 
 
 def _use_compiled(engine: str, contacts: int, material: Material) -> bool:
-    if engine not in ("auto", "numpy", "compiled"):
-        raise ValueError(f"engine must be 'auto', 'numpy' or 'compiled', got {engine!r}")
     if engine == "numpy" or not np.isfinite(material.hardness):
         return False
     if engine == "compiled":

@@ -904,7 +904,8 @@ def _evaluate_separated(samples, model, lookup, out):
         n_cand = max(n_cand, samples.pairs_in_contact[io])
     cells = np.zeros(n_cand, dtype=np.int64)  # each pair's last deflection cell
     rows = np.zeros(n_cand, dtype=np.int64)  # each pair's hunting-period row in ``period``
-    period = -1
+    period = 0
+    have_rows = False
     for io in range(samples.displacement.shape[0]):
         x = _tuple6(samples.displacement[io])
         v = _tuple6(samples.velocity[io])
@@ -915,7 +916,8 @@ def _evaluate_separated(samples, model, lookup, out):
         ktan = 0.0
         e_min = np.inf
         n_pairs = samples.pairs_in_contact[io]
-        if samples.period[io] != period:  # one integer modulo per pair and period
+        if not have_rows or samples.period[io] != period:  # one integer modulo per pair and period
+            have_rows = True
             period = samples.period[io]
             for j in range(n_cand):
                 rows[j] = (period - j) % n_hunt

@@ -241,7 +241,8 @@ class RecordMetrics:
         Share of the record whose force per pair exceeds the range the rough contact law
         covers (0 for a law with no limit, such as smooth Hertz).
     signal : ndarray
-        The analysed acceleration, m/s^2.
+        The analysed acceleration, m/s^2 (a copy: the lazily computed spectrum and
+        harmonics are those of the record as it was measured).
     rate, mesh_frequency : float
         Its sampling rate and f_m, Hz.
     n_harmonics : int
@@ -327,6 +328,6 @@ def record_metrics(acceleration: ArrayLike, rate: float, mesh_frequency: float,
         max_mesh_stiffness=float(k[in_contact].max()),
         mean_mesh_stiffness=float(k[in_contact].mean()),
         min_mesh_stiffness=float(k[in_contact].min()),
-        fraction_beyond_contact_curve=beyond, signal=signal, rate=rate,
+        fraction_beyond_contact_curve=beyond, signal=signal.copy(), rate=rate,
         mesh_frequency=mesh_frequency, n_harmonics=int(n_harmonics),
     )

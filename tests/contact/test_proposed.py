@@ -8,6 +8,7 @@ from roughgear.contact.laws import Material, kogut_etsion
 from roughgear.contact.proposed import approach_levels, proposed_curve
 from roughgear.surface import surface_height
 from roughgear.surface import SurfaceSpec
+from ..host import assert_same, libm_transcendentals
 
 STEEL = Material.from_bodies(210e9, 0.3, 210e9, 0.3, 0.994e9)
 
@@ -130,12 +131,16 @@ def test_both_engines_give_the_level_by_level_sums_bit_for_bit(material, options
     curves = [proposed_curve(cat, material, flats, engine="compiled", **options),
               proposed_curve(cat, material, flats, engine="numpy", **options),
               proposed_curve(cat, material, flats, engine="numpy", pairs_per_chunk=50, **options)]
-    for curve in curves:
-        for got, expected in zip((curve.load, curve.stiffness, curve.real_area, curve.n_contacts), plain):
-            np.testing.assert_array_equal(got, expected)
+    # the numpy paths are the reference's arithmetic on every host; the kernel's acos and
+    # pow are the C library's, which numpy's are unless it uses SVML (tests/host.py)
+    exact = libm_transcendentals()
+    for curve, same in zip(curves, (exact, True, True)):
+        for got, expected in zip((curve.load, curve.stiffness, curve.real_area), plain[:3]):
+            assert_same(got, expected, same)
+        np.testing.assert_array_equal(curve.n_contacts, plain[3])
     for field in curves[0].__dataclass_fields__:
         for other in curves[1:]:
-            np.testing.assert_array_equal(getattr(other, field), getattr(curves[0], field))
+            assert_same(getattr(other, field), getattr(curves[0], field), exact, err_msg=field)
 
 
 def test_an_unknown_engine_is_refused(rough_curve):
