@@ -18,11 +18,6 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-# the neighbour order of roughgear.asperity._NEIGHBOURS (row, column offsets)
-_DR = np.array([-1, -1, -1, 0, 0, 1, 1, 1], dtype=np.int64)
-_DC = np.array([-1, 0, 1, -1, 1, -1, 0, 1], dtype=np.int64)
-
-
 @numba.njit(cache=True)
 def _edge_parent(z, r, c, dr, dc):
     """Steepest-ascent parent and peak flag of a node of the boundary ring."""
@@ -51,7 +46,7 @@ def ascent(z, dr, dc):
     z : ndarray, shape (ny, nx)
         Heights, finite, C-contiguous.
     dr, dc : ndarray of int64, shape (8,)
-        Neighbour offsets in tie-breaking order.
+        Neighbour offsets in tie-breaking order (``roughgear.asperity._NEIGHBOURS``).
 
     Returns
     -------

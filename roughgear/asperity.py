@@ -27,12 +27,12 @@ parent[parent]``), which needs about log2 of the longest ascent path in passes o
 
 from __future__ import annotations
 
-import sys
 from dataclasses import dataclass
-from typing import Literal
 
 import numpy as np
 from numpy.typing import NDArray
+
+from roughgear.engines import Engine, use_compiled
 
 __all__ = [
     "AsperityCatalogue",
@@ -51,6 +51,9 @@ __all__ = [
 
 # The 8 neighbour offsets (row, column), in a fixed order that breaks ties deterministically.
 _NEIGHBOURS = ((-1, -1), (-1, 0), (-1, 1), (0, -1), (0, 1), (1, -1), (1, 0), (1, 1))
+# the same offsets as int64 arrays, for the compiled scan (roughgear._catalogue_compiled)
+_NEIGHBOUR_ROWS = np.array([dr for dr, _ in _NEIGHBOURS], dtype=np.int64)
+_NEIGHBOUR_COLS = np.array([dc for _, dc in _NEIGHBOURS], dtype=np.int64)
 # nodes per row block of the neighbour scan (a few arrays of this size stay in L2 cache)
 _BLOCK_NODES = 65536
 # index of the lowest set bit of every byte; 8 for 0, the code of "no higher neighbour"
@@ -242,7 +245,7 @@ COMPILED_FROM_NODES = 1_500_000
 
 def build_catalogue(height: NDArray[np.float64], spacing_x: float,
                     spacing_y: float | None = None, *,
-                    engine: Literal["auto", "numpy", "compiled"] = "auto") -> AsperityCatalogue:
+                    engine: Engine = "auto") -> AsperityCatalogue:
     """Find every asperity of a height map and its basin (Algorithm 1).
 
     Parameters
@@ -274,10 +277,7 @@ def build_catalogue(height: NDArray[np.float64], spacing_x: float,
     total = z.sum()  # one pass: non-finite iff some height is (or the sum overflows)
     if not np.isfinite(total):
         raise ValueError(f"height holds {np.count_nonzero(~np.isfinite(z))} NaN or Inf value(s)")
-    if engine not in ("auto", "numpy", "compiled"):
-        raise ValueError(f"engine must be 'auto', 'numpy' or 'compiled', got {engine!r}")
-    compiled = engine == "compiled" or (engine == "auto" and ("numba" in sys.modules
-                                                              or z.size > COMPILED_FROM_NODES))
+    compiled = use_compiled(engine, z.size, COMPILED_FROM_NODES)
     spacing_y = spacing_x if spacing_y is None else spacing_y
     z = z - total / z.size
     ny, nx = z.shape
@@ -285,7 +285,7 @@ def build_catalogue(height: NDArray[np.float64], spacing_x: float,
     if compiled:
         from roughgear import _catalogue_compiled as kernel
 
-        parent, peak = kernel.ascent(z, kernel._DR, kernel._DC)
+        parent, peak = kernel.ascent(z, _NEIGHBOUR_ROWS, _NEIGHBOUR_COLS)
         peak_flat = np.flatnonzero(peak)
     else:
         best, direction = _steepest_neighbour(z)

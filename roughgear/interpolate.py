@@ -6,7 +6,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 __all__ = ["interp_last_axis", "interp_rows", "interp_rows_last_axis", "interp_shared_grid", "loglog_points",
-           "interpolate_loglog"]
+           "interpolate_loglog", "row_cells"]
 
 
 def interp_rows(grid: NDArray[np.float64], rows: NDArray[np.float64],
@@ -26,10 +26,26 @@ def interp_rows(grid: NDArray[np.float64], rows: NDArray[np.float64],
     -------
     ndarray, shape ``at.shape + (m,)``
     """
+    index, weight = row_cells(grid, at)
+    return rows[index] + weight[..., None] * (rows[index + 1] - rows[index])
+
+
+def row_cells(grid: NDArray[np.float64], at: NDArray[np.float64]) -> tuple[NDArray[np.intp], NDArray[np.float64]]:
+    """Cell index (0 .. n-2) and weight (clamped to [0, 1]) of each ``at`` on ``grid``, as
+    :func:`interp_rows` interpolates between rows ``index`` and ``index + 1``."""
     at = np.asarray(at, dtype=np.float64)
     index = np.clip(np.searchsorted(grid, at, side="right") - 1, 0, grid.size - 2)
     weight = np.clip((at - grid[index]) / (grid[index + 1] - grid[index]), 0.0, 1.0)
-    return rows[index] + weight[..., None] * (rows[index + 1] - rows[index])
+    return index, weight
+
+
+def _column_cells(grid: NDArray[np.float64], x: NDArray[np.float64],
+                  clamp: bool) -> tuple[NDArray[np.intp], NDArray[np.float64]]:
+    """Cell and fraction of each ``x`` as :func:`interp_last_axis` reads a row: held below
+    ``grid[0]``, clamped or extrapolated above ``grid[-1]``."""
+    idx = np.clip(np.searchsorted(grid, x, side="right") - 1, 0, grid.size - 2)
+    b = np.maximum((x - grid[idx]) / (grid[idx + 1] - grid[idx]), 0.0)
+    return idx, np.minimum(b, 1.0) if clamp else b
 
 
 def interp_last_axis(grid: NDArray[np.float64], rows: NDArray[np.float64], x: NDArray[np.float64],
@@ -52,10 +68,7 @@ def interp_last_axis(grid: NDArray[np.float64], rows: NDArray[np.float64], x: ND
     -------
     ndarray, shape (...)
     """
-    idx = np.clip(np.searchsorted(grid, x, side="right") - 1, 0, grid.size - 2)
-    b = np.maximum((x - grid[idx]) / (grid[idx + 1] - grid[idx]), 0.0)
-    if clamp:
-        b = np.minimum(b, 1.0)
+    idx, b = _column_cells(grid, x, clamp)
     lo = np.take_along_axis(rows, idx[..., None], axis=-1)[..., 0]
     hi = np.take_along_axis(rows, idx[..., None] + 1, axis=-1)[..., 0]
     return lo + b * (hi - lo)
@@ -90,13 +103,8 @@ def interp_rows_last_axis(grid: NDArray[np.float64], rows: NDArray[np.float64], 
     -------
     ndarray, shape (...)
     """
-    at = np.asarray(at, dtype=np.float64)
-    index = np.clip(np.searchsorted(grid, at, side="right") - 1, 0, grid.size - 2)
-    weight = np.clip((at - grid[index]) / (grid[index + 1] - grid[index]), 0.0, 1.0)
-    idx = np.clip(np.searchsorted(last_grid, x, side="right") - 1, 0, last_grid.size - 2)
-    b = np.maximum((x - last_grid[idx]) / (last_grid[idx + 1] - last_grid[idx]), 0.0)
-    if clamp:
-        b = np.minimum(b, 1.0)
+    index, weight = row_cells(grid, at)
+    idx, b = _column_cells(last_grid, x, clamp)
 
     def row_value(column: NDArray[np.intp]) -> NDArray[np.float64]:
         below, above = rows[index, column], rows[index + 1, column]

@@ -26,7 +26,6 @@ then uniform and the tables are exact for any number of slices of equal width.
 from __future__ import annotations
 
 import math
-import sys
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from functools import cached_property, lru_cache
@@ -42,6 +41,7 @@ from roughgear.gear.tooth_stiffness import (
     hertz_stiffness_linear,
     pair_compliance,
 )
+from roughgear.engines import use_compiled
 from roughgear.interpolate import interp_rows, interp_shared_grid, loglog_points
 
 __all__ = [
@@ -267,7 +267,7 @@ def pair_force_table(law: PairLaw, deflection_grid: NDArray[np.float64]) -> NDAr
     ``numpy.interp`` below without a call per position.
     """
     d = np.asarray(deflection_grid, dtype=np.float64)
-    if "numba" in sys.modules and np.all(np.diff(d) > 0):
+    if use_compiled("auto") and np.all(np.diff(d) > 0):
         from roughgear._mesh_compiled import invert_rows
 
         table = np.empty((law.position.size, d.size))
@@ -555,20 +555,22 @@ class MeshTables:
     solve_grid: NDArray[np.float64]
     pair_force: NDArray[np.float64]
 
+    def _laws_at_forces(self, quantity: str) -> NDArray[np.float64]:
+        """``quantity`` of every model's pair law at the table forces, (model, position, force)."""
+        return np.stack([interp_shared_grid(self.forces, self.pair_laws[m].force,
+                                            getattr(self.pair_laws[m], quantity)) for m in self.models])
+
     @cached_property
     def pair_deflection(self) -> NDArray[np.float64]:
-        return np.stack([_on_forces(self.pair_laws[m].force, self.pair_laws[m].deflection, self.forces)
-                         for m in self.models])
+        return self._laws_at_forces("deflection")
 
     @cached_property
     def pair_tangent_stiffness(self) -> NDArray[np.float64]:
-        return np.stack([_on_forces(self.pair_laws[m].force, self.pair_laws[m].tangent_stiffness, self.forces)
-                         for m in self.models])
+        return self._laws_at_forces("tangent_stiffness")
 
     @cached_property
     def pair_contact_stiffness(self) -> NDArray[np.float64]:
-        return np.stack([_on_forces(self.pair_laws[m].force, self.pair_laws[m].contact_stiffness, self.forces)
-                         for m in self.models])
+        return self._laws_at_forces("contact_stiffness")
 
     @cached_property
     def mesh(self) -> dict[str, MeshTable]:
@@ -714,11 +716,6 @@ def _slice_compliance(geometry: GearGeometry, n_positions: int, slice_width: flo
 
 def _deflection_grid(smallest: float, largest: float, points: int) -> NDArray[np.float64]:
     return np.concatenate([[0.0], np.geomspace(smallest, largest, points - 1)])
-
-
-def _on_forces(law_force: NDArray[np.float64], values: NDArray[np.float64],
-               forces: NDArray[np.float64]) -> NDArray[np.float64]:
-    return interp_shared_grid(forces, law_force, values)
 
 
 def hertz_half_width(geometry: GearGeometry, positions: NDArray[np.float64],

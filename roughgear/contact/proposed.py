@@ -21,7 +21,6 @@ caller's nominal area (parallel springs add).
 
 from __future__ import annotations
 
-import sys
 from dataclasses import dataclass
 from typing import Literal
 
@@ -39,6 +38,7 @@ from roughgear.contact.laws import (
     ke_coefficients,
     kogut_etsion,
 )
+from roughgear.engines import Engine, check_engine, use_compiled
 
 __all__ = ["ContactCurve", "approach_levels", "proposed_curve", "asperity_contact"]
 
@@ -175,7 +175,7 @@ def proposed_curve(
     eq5_factor: int = 1,
     plastic_stiffness: Literal["derivative", "zero"] = "derivative",
     pairs_per_chunk: int = 2_000_000,
-    engine: Literal["auto", "numpy", "compiled"] = "auto",
+    engine: Engine = "auto",
 ) -> ContactCurve:
     """Load and stiffness of the real asperities against a flat (paper Eq. 10).
 
@@ -230,8 +230,7 @@ def proposed_curve(
         raise ValueError(f"nominal_area must be > 0 m^2, got {nominal_area!r}")
     if pairs_per_chunk < 1:
         raise ValueError(f"pairs_per_chunk must be >= 1, got {pairs_per_chunk!r}")
-    if engine not in ("auto", "numpy", "compiled"):
-        raise ValueError(f"engine must be 'auto', 'numpy' or 'compiled', got {engine!r}")
+    check_engine(engine)
     n = d.size
     load, stiffness, area = (np.zeros(n) for _ in range(3))
     counts = {code: np.zeros(n, dtype=np.int64) for code in
@@ -276,11 +275,8 @@ COMPILED_FROM_CONTACTS = 1_500_000
 
 
 def _use_compiled(engine: str, contacts: int, material: Material) -> bool:
-    if engine == "numpy" or not np.isfinite(material.hardness):
-        return False
-    if engine == "compiled":
-        return True
-    return "numba" in sys.modules or contacts > COMPILED_FROM_CONTACTS
+    # the kernel has no branch for an infinitely hard material (Hertz at every interference)
+    return np.isfinite(material.hardness) and use_compiled(engine, contacts, COMPILED_FROM_CONTACTS)
 
 
 def _compiled_sweep(catalogue: AsperityCatalogue, material: Material, d: NDArray[np.float64],

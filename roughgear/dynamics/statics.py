@@ -19,7 +19,7 @@ from roughgear.dynamics.system import GearSystem
 from roughgear.dynamics.tables import mesh_potential_energy
 from roughgear.errors import ConfigError
 from roughgear.gear.geometry import pair_positions
-from roughgear.interpolate import interp_rows_last_axis
+from roughgear.interpolate import interp_rows_last_axis, row_cells
 
 __all__ = [
     "QuasiStaticMesh",
@@ -146,9 +146,7 @@ class _MeshForceColumns:
     def __init__(self, position: NDArray[np.float64], force: NDArray[np.float64],
                  s: NDArray[np.float64], in_contact: NDArray[np.bool_]) -> None:
         self.force = force
-        self.index = np.clip(np.searchsorted(position, s, side="right") - 1, 0, position.size - 2)
-        self.weight = np.clip((s - position[self.index]) / (position[self.index + 1] - position[self.index]),
-                              0.0, 1.0)
+        self.index, self.weight = row_cells(position, s)
         self.contact = in_contact.astype(np.float64)
 
     def __call__(self, column: NDArray[np.intp]) -> NDArray[np.float64]:
