@@ -241,10 +241,19 @@ def realisation_ra(spec: SurfaceSpec, base_seed: int, seeds: Iterable[int]) -> N
     """Ra (m) of each realisation ``seeds`` of ``spec`` (:func:`surface_height`), in order.
 
     The ensemble behind the paper's Table 2 check: one realisation's Ra scatters, the mean
-    over seeds is what the closed form of reference A.3 predicts.
+    over seeds is what the closed form of reference A.3 predicts. Each Ra is
+    :func:`roughness_parameters`' ``Ra``, the same operations, without the higher moments
+    (its ``z**3`` and ``z**4`` cost three quarters of a 512 x 512 evaluation).
     """
-    return np.array([roughness_parameters(surface_height(spec, base_seed, seed))["Ra"]
+    return np.array([_arithmetic_mean_deviation(surface_height(spec, base_seed, seed))
                      for seed in seeds])
+
+
+def _arithmetic_mean_deviation(height: NDArray[np.float64]) -> float:
+    """Ra of :func:`roughness_parameters`: mean |z - mean z| [m]."""
+    z = np.asarray(height, dtype=np.float64)
+    z = z - z.mean()
+    return float(np.mean(np.abs(z)))
 
 
 def _amplitude_prefactor(spec: SurfaceSpec) -> float:
@@ -358,7 +367,7 @@ def roughness_parameters(height: NDArray[np.float64]) -> dict[str, float]:
     z = z - z.mean()
     sq = float(np.sqrt(np.mean(z**2)))
     return {
-        "Ra": float(np.mean(np.abs(z))),
+        "Ra": _arithmetic_mean_deviation(height),
         "Sq": sq,
         "Ssk": float(np.mean(z**3) / sq**3),
         "Sku": float(np.mean(z**4) / sq**4),

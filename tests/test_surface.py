@@ -12,6 +12,7 @@ from roughgear.surface import (
     fit_fractal_roughness,
     frequency_index_max,
     ra_closed_form,
+    realisation_ra,
     rms_height_closed_form,
     roughness_parameters,
     weierstrass_mandelbrot,
@@ -44,6 +45,8 @@ def test_mean_ra_over_100_seeds_matches_closed_form():
                               spec.gamma, spec.n_max)
     assert np.mean(ra) == pytest.approx(expected, rel=0.05)
     assert 0.05 < np.std(ra) / np.mean(ra) < 0.2  # the scatter the reference reports
+    # the Table 2 ensemble (Ra only) gives roughness_parameters' Ra bit for bit
+    assert np.array_equal(realisation_ra(spec, 1, range(100)), np.array(ra))
 
 
 @pytest.mark.parametrize(
