@@ -140,7 +140,13 @@ def test_both_engines_give_the_level_by_level_sums_bit_for_bit(material, options
         np.testing.assert_array_equal(curve.n_contacts, plain[3])
     for field in curves[0].__dataclass_fields__:
         for other in curves[1:]:
-            assert_same(getattr(other, field), getattr(curves[0], field), exact, err_msg=field)
+            got, expected = getattr(other, field), getattr(curves[0], field)
+            if field == "stiffness_numeric" and not exact:
+                # numpy.gradient of loads a few ulp apart: the difference of neighbours
+                # cancels most digits, so a few ulp of P become ~1e-14 of dP/d(delta)
+                np.testing.assert_allclose(got, expected, rtol=1e-12, atol=0, err_msg=field)
+            else:
+                assert_same(got, expected, exact, err_msg=field)
 
 
 def test_an_unknown_engine_is_refused(rough_curve):

@@ -9,6 +9,15 @@ fingerprints to a relative 1e-12 pins the results (a change of 1e-6 in one eleme
 a 10^4-element table moves its sums by 1e-10) while allowing the last-bit differences a
 different CPU or library build may give. ``python -m tests.workflow.fingerprint RESULTS
 OUT.json`` writes one.
+
+Relative to what: a sum that cancels (the heights of a surface, whose mean is 0) or a
+variable that is rounding noise of a larger one (the shaft-order lines of a variant without
+deviations, 1e-10 m/s2 beside lines of 100 m/s2; a mesh stiffness while contact is lost)
+moves by far more than 1e-12 of itself when a host's BLAS or SVML rounds the last bit
+otherwise. So each sum is compared to 1e-12 of the larger of itself and the rounding its
+elements can carry: sqrt(n) x the RMS element of the largest variable of the file with the
+same units (the variable's own RMS where it has no units). A run's units are read from its
+files (``units`` of each data variable); the reference need not carry them.
 """
 
 from __future__ import annotations
@@ -51,6 +60,9 @@ def fingerprint(results: Path) -> dict:
         if path.suffix == ".nc":
             with xr.open_dataset(path) as ds:
                 out[name] = {var: _numbers(ds[var].values) for var in sorted(ds.variables)}
+                for var in ds.data_vars:
+                    if "units" in ds[var].attrs and "sum" in out[name][var]:
+                        out[name][var]["units"] = str(ds[var].attrs["units"])
         elif path.suffix == ".csv":
             frame = pd.read_csv(path)
             out[name] = {col: _numbers(frame[col].to_numpy()) for col in frame.columns}
@@ -65,23 +77,49 @@ def fingerprint(results: Path) -> dict:
     return out
 
 
+def _rms(numbers: dict) -> float:
+    """RMS element of a variable from its fingerprint (0 for an empty one)."""
+    n = math.prod(numbers["shape"])
+    return math.sqrt(numbers["sum_squares"] / n) if n else 0.0
+
+
+def _rounding_scales(entry: dict, other: dict) -> dict[str, float]:
+    """Per variable of a file: the RMS element of the largest same-unit variable (its own
+    without units), the magnitude its elements' rounding is relative to."""
+    by_unit: dict[str, float] = {}
+    for var, numbers in entry.items():
+        if "units" in numbers:
+            by_unit[numbers["units"]] = max(by_unit.get(numbers["units"], 0.0), _rms(numbers),
+                                            _rms(other.get(var, numbers)))
+    return {var: by_unit.get(numbers.get("units"), _rms(numbers))
+            for var, numbers in entry.items() if "sum_squares" in numbers}
+
+
 def differences(got: dict, expected: dict, rtol: float = 1e-12) -> list[str]:
-    """Where two fingerprints differ beyond ``rtol`` (relative to the larger magnitude)."""
+    """Where two fingerprints differ beyond ``rtol`` (module docstring: relative to the larger
+    magnitude, or to the rounding of the elements where that is larger)."""
     problems = []
     for name in sorted(set(got) | set(expected)):
         if name not in got or name not in expected:
             problems.append(f"{name}: only in {'the run' if name in got else 'the reference'}")
             continue
+        scales = _rounding_scales(got[name], expected[name])
         for var in sorted(set(got[name]) | set(expected[name])):
             a, b = got[name].get(var), expected[name].get(var)
-            if a is None or b is None or a.keys() != b.keys():
+            keys = lambda numbers: set(numbers) - {"units"}  # noqa: E731
+            if a is None or b is None or keys(a) != keys(b):
                 problems.append(f"{name} {var}: present in one only or of another kind")
                 continue
-            for key in a:
+            for key in sorted(keys(a)):
                 x, y = a[key], b[key]
                 if isinstance(x, float):
-                    scale = max(abs(x), abs(y))
-                    if not (math.isclose(x, y, rel_tol=rtol, abs_tol=1e-300) or scale == 0):
+                    root_n = math.sqrt(math.prod(a["shape"]))
+                    scale = scales.get(var, 0.0)
+                    if key == "sum_squares":  # d(sum x^2) = 2 sum x dx
+                        floor = 2.0 * root_n * scale * math.sqrt(max(x, y, 0.0))
+                    else:
+                        floor = root_n * scale
+                    if abs(x - y) > rtol * max(abs(x), abs(y), floor):
                         problems.append(f"{name} {var} {key}: {x!r} != {y!r}")
                 elif x != y:
                     problems.append(f"{name} {var} {key}: differs")
