@@ -122,12 +122,18 @@ def job_resources(rule: str, config: Mapping[str, Any], **wildcards: str) -> dic
         return grid_job(kind, grid, levels if kind in ("contact", "bem") else 1)
     if rule in ("mesh", "mesh_variant"):
         return mesh_job(config["mesh"])
-    speeds = [float(p["speed_rpm"]) for p in config["operating_points"].values()]
-    if rule == "dynamics":
-        return dynamics_job(_runs(config, speeds, False, geometry))
-    if rule == "dynamics_variant":
+    if rule in ("dynamics", "dynamics_variant"):
+        # one operating point, every realisation (the paper's graded surfaces, or the variant's)
+        speed = [float(config["operating_points"][wildcards["operating_point"]]["speed_rpm"])]
+        if rule == "dynamics":
+            realisations = sum(len(cfg.surface_seeds(config, name)) for name in config["surfaces"])
+            return dynamics_job(_runs(config, speed, False, geometry) * realisations)
+        variant = wildcards["variant"]
+        realisations = sum(len(cfg.variant_seeds(config, variant, name))
+                           for name in cfg.variant_surfaces(config, variant))
         # the hunting record, and its static transmission error over a hunting period
-        return dynamics_job(_runs(config, speeds, True, geometry), extra_seconds=5.0)
+        return dynamics_job(_runs(config, speed, True, geometry) * realisations,
+                            extra_seconds=5.0 * realisations)
     if rule in ("map_part", "map_part_variant"):
         maps = config["maps"]
         hunting = rule == "map_part_variant"  # a variant's runs record its hunting periods
@@ -184,14 +190,16 @@ def plan_estimate(config: Mapping[str, Any]) -> dict[str, float]:
             add("surfaces", n, rule, surface=name)
         if name in config["surfaces"]:
             add("mesh_dynamics", n, "mesh", surface=name)
-            add("mesh_dynamics", n, "dynamics", surface=name)
+    for point in config["operating_points"]:
+        add("mesh_dynamics", 1, "dynamics", operating_point=point)
     for variant in cfg.variant_names(config):
         for name in cfg.variant_surfaces(config, variant):
             n = len(cfg.variant_seeds(config, variant, name))
             if cfg.variant_contact(config, variant) == variant:
                 for rule in ("surface_variant", "asperities_variant", "contact_variant", "mesh_variant"):
                     add("variants", n, rule, surface=name, variant=variant)
-            add("variants", n, "dynamics_variant", surface=name, variant=variant)
+        for point in config["operating_points"]:
+            add("variants", 1, "dynamics_variant", variant=variant, operating_point=point)
     seeds = int(config["maps"]["realisations"])
     for index in range(len(config["maps"]["fractal_dimension"])):
         add("maps", seeds, "map_part", dimension=str(index))

@@ -38,6 +38,7 @@ __all__ = [
     "contact_parameters",
     "mesh_parameters",
     "dynamics_options",
+    "dynamics_parameters",
     "map_surface",
     "chain_slice",
     "grades",
@@ -244,12 +245,20 @@ def deviation_parameters(config: Config, surface: str) -> dict[str, Any]:
     })
 
 
-def variant_dynamics_parameters(config: Config, variant: str) -> dict[str, Any]:
-    """Config slice of a variant's dynamics jobs (its mesh tables and deviations are inputs)."""
+def dynamics_parameters(config: Config, operating_point: str) -> dict[str, Any]:
+    """Config slice of the paper's dynamics job of one operating point (every realisation):
+    another point's torque or speed leaves it unchanged, so it does not rerun."""
+    return canonical({"gear": config["gear"], "dynamics": dynamics_options(config),
+                      "operating_point": config["operating_points"][operating_point]})
+
+
+def variant_dynamics_parameters(config: Config, variant: str, operating_point: str) -> dict[str, Any]:
+    """Config slice of a variant's dynamics job of one operating point (its mesh tables and
+    deviations are inputs)."""
     settings = config["deviations"]
     return canonical({
         "gear": config["gear"], "dynamics": dynamics_options(config),
-        "operating_points": config["operating_points"],
+        "operating_point": config["operating_points"][operating_point],
         "deviations": {key: settings[key] for key in ("hunting_periods", "sideband_orders",
                                                       "static_samples_per_period")},
         "with_deviations": variant_settings(config, variant)["deviations"],
@@ -311,8 +320,7 @@ RULE_SLICES: dict[str, Callable[..., dict[str, Any]]] = {
     },
     "mesh": lambda c, surface: {"mesh": mesh_parameters(c, surface)},
     "quasi_static": lambda c: {"torques": operating_torques(c)},
-    "dynamics": lambda c: {"dynamics": canonical({"gear": c["gear"], "dynamics": dynamics_options(c),
-                                                  "operating_points": c["operating_points"]})},
+    "dynamics": lambda c, operating_point: {"dynamics": dynamics_parameters(c, operating_point)},
     "map_part": lambda c: {"maps": canonical({"maps": _map_grids(c), **chain_slice(c)})},
     "maps": lambda c: {"maps": canonical(_map_gather(c)),
                        "surface": canonical(map_surface(c))},
@@ -344,7 +352,8 @@ RULE_SLICES: dict[str, Callable[..., dict[str, Any]]] = {
         "contact": contact_parameters(c, surface, variant)},
     "mesh_variant": lambda c, variant, surface: {"mesh": mesh_parameters(c, surface, variant)},
     "deviations": lambda c, surface: {"deviations": deviation_parameters(c, surface)},
-    "dynamics_variant": lambda c, variant: {"dynamics": variant_dynamics_parameters(c, variant)},
+    "dynamics_variant": lambda c, variant, operating_point: {
+        "dynamics": variant_dynamics_parameters(c, variant, operating_point)},
     "grade_effect": lambda c: {"grade_effect": grade_effect_parameters(c)},
 }
 
@@ -357,7 +366,8 @@ WILDCARD_RULES: dict[str, tuple[str, ...]] = {
     "contact_variant": ("variant", "surface"),
     "mesh_variant": ("variant", "surface"),
     "deviations": ("surface",),
-    "dynamics_variant": ("variant",),
+    "dynamics": ("operating_point",),
+    "dynamics_variant": ("variant", "operating_point"),
     "map_part_variant": ("variant",),
     "maps_variant": ("variant",),
 }

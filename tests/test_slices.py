@@ -199,11 +199,18 @@ def all_slices(config):
         if rule in ("map_part_variant", "maps_variant"):  # one per variant with maps
             for variant in map_variants(config):
                 out[(rule, variant)] = slices.rule_slice(rule, config, variant=variant)
+        elif rule == "dynamics_variant":  # one job per variant and operating point
+            for variant in variant_names(config):
+                for point in config["operating_points"]:
+                    out[(rule, variant, point)] = slices.rule_slice(
+                        rule, config, variant=variant, operating_point=point)
+        elif rule == "dynamics":  # one job per operating point
+            for point in config["operating_points"]:
+                out[(rule, point)] = slices.rule_slice(rule, config, operating_point=point)
         elif "variant" in wildcards:
             # the contact stages run for the variants with a contact of their own
-            own = rule != "dynamics_variant"
             for variant in (v for v in variant_names(config)
-                            if not own or config["variants"][v]["contact_of"] is None):
+                            if config["variants"][v]["contact_of"] is None):
                 for name in variant_surfaces(config, variant):
                     out[(rule, variant, name)] = slices.rule_slice(rule, config, variant=variant,
                                                                    surface=name)
@@ -262,7 +269,21 @@ def test_reordering_keys_changes_no_slice():
     assert all_slices(reordered) == REFERENCE
 
 
+@pytest.mark.parametrize("key", ["torque", "speed_rpm"])
+def test_one_operating_point_changes_only_its_own_dynamics_jobs(key):
+    # the dynamics run one job per operating point (every realisation): a changed torque or
+    # speed of op2 reruns the op2 jobs of the paper's model and of each variant, no other
+    config = copy.deepcopy(BASE)
+    config["operating_points"]["op2"][key] *= 1.1
+    got = all_slices(validate_config(config))
+    moved = {name for name in REFERENCE if REFERENCE[name] != got[name]
+             and name[0] in ("dynamics", "dynamics_variant")}
+    assert moved == {("dynamics", "op2")} | {("dynamics_variant", variant, "op2")
+                                             for variant in variant_names(BASE)}
+
+
 def test_the_rules_take_their_params_from_the_slices():
     text = "".join(path.read_text() for path in (ROOT / "workflow" / "rules").glob("*.smk"))
     for rule in slices.RULE_SLICES:
-        assert f'rule_params("{rule}")' in text, rule
+        # rule_params("<rule>") or, in a rule per variant, rule_params("<rule>", variant=...)
+        assert f'rule_params("{rule}")' in text or f'rule_params("{rule}", ' in text, rule

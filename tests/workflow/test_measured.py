@@ -46,10 +46,12 @@ def test_measured_surface_runs_through_every_stage(completed_run, tmp_path):
 
     dry = snakemake(workdir, "-n", "--cores", "2", "--configfile", configfile)
     planned = planned_outputs(dry.stdout)
-    # the new surface's chain and the gathers that read every grade; no other grade reruns
+    # the new surface's chain and the gathers that read every grade; no other grade's chain
+    # reruns (its dynamics files do: one job per operating point runs every realisation)
     assert "results/surfaces/scan/seed0.nc" in planned
     assert not any(p.startswith(("results/surfaces/grade", "results/contact/grade", "results/mesh/grade",
-                                 "results/dynamics/grade", "results/maps/parts")) for p in planned), planned
+                                 "results/maps/parts")) for p in planned), planned
+    assert "results/dynamics/scan/seed0/op1.nc" in planned
     assert "results/validation/table2.csv" not in planned  # Table 2 is the W-M grades' check
 
     # the scan's chain and the gathers this test reads (the figures that redraw with it are

@@ -28,14 +28,14 @@ PATTERNS = [
     (r"contact/(?P<surface>[^/]+)/seed\d+_bem\.tsv", "contact_bem"),
     (r"contact/(?P<surface>[^/]+)/seed\d+_bem_elastic\.tsv", "contact_bem_elastic"),
     (r"mesh/(?P<surface>[^/]+)/seed\d+\.tsv", "mesh"),
-    (r"dynamics/(?P<surface>[^/]+)/seed\d+\.tsv", "dynamics"),
+    (r"dynamics/points/(?P<operating_point>[^/]+)\.tsv", "dynamics"),
     (r"maps/parts/D\d+/seed\d+\.tsv", "map_part"),
     (r"maps/sensitivity/batch\d+\.tsv", "sensitivity_batch"),
     (r"variants/(?P<variant>[^/]+)/surfaces/(?P<surface>[^/]+)/seed\d+\.tsv", "surface_variant"),
     (r"variants/(?P<variant>[^/]+)/asperities/(?P<surface>[^/]+)/seed\d+\.tsv", "asperities_variant"),
     (r"variants/(?P<variant>[^/]+)/contact/(?P<surface>[^/]+)/seed\d+\.tsv", "contact_variant"),
     (r"variants/(?P<variant>[^/]+)/mesh/(?P<surface>[^/]+)/seed\d+\.tsv", "mesh_variant"),
-    (r"variants/(?P<variant>[^/]+)/dynamics/(?P<surface>[^/]+)/seed\d+\.tsv", "dynamics_variant"),
+    (r"variants/(?P<variant>[^/]+)/dynamics/points/(?P<operating_point>[^/]+)\.tsv", "dynamics_variant"),
     (r"variants/(?P<variant>[^/]+)/maps/parts/D\d+/seed\d+\.tsv", "map_part_variant"),
 ]
 
@@ -70,11 +70,11 @@ def test_every_sized_job_asked_for_at_least_its_measured_peak_and_time(completed
 def test_resources_grow_with_the_job():
     """A crawl needs a longer record, finer tables more memory, a bigger batch more time."""
     config = load_config(ROOT / "config" / "config.yaml")
-    base = {rule: job_resources(rule, config, surface="grade6", variant="complete")
+    base = {rule: job_resources(rule, config, surface="grade6", variant="complete", operating_point="op1")
             for rule in ("dynamics", "mesh", "sensitivity_batch", "contact")}
     slow = load_config(ROOT / "config" / "config.yaml")
     slow["operating_points"]["op1"]["speed_rpm"] = 5.0  # 200 times the samples of 1000 rpm
-    assert job_resources("dynamics", slow)["mem_mb"] > 2 * base["dynamics"]["mem_mb"]
+    assert job_resources("dynamics", slow, operating_point="op1")["mem_mb"] > 2 * base["dynamics"]["mem_mb"]
     fine = load_config(ROOT / "config" / "config.yaml")
     fine["mesh"].update(positions=2000, cycle_positions=2000, forces=2000, deflections=2000)
     assert job_resources("mesh", fine)["mem_mb"] > 3000  # measured 4.2 GB

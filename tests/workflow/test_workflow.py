@@ -123,8 +123,13 @@ def test_changing_one_grade_reruns_only_that_grade(completed_run, tmp_path):
     expected |= {"results/contact/grade6/summary.nc"}
     expected |= {f"results/mesh/grade6/seed{s}.nc" for s in seeds} | {"results/mesh/grade6/quasi_static.nc"}
     # the gathers that read grade 6: the Table 2 check and the figure of all grades
-    points = list(load_config(TEST_CONFIG)["operating_points"])
-    expected |= {f"results/dynamics/grade6/seed{s}/{p}.nc" for s in seeds for p in points}
+    # the paper's dynamics: one job per operating point runs every realisation, so each
+    # point's job reruns and writes every grade's file again (the same numbers: other grades'
+    # inputs are unchanged, and test_same_config_gives_bit_identical_files_at_every_stage
+    # pins that a job's files depend on its inputs only); the variants' runs do not read grade 6
+    config = load_config(TEST_CONFIG)
+    expected |= {f"results/dynamics/{name}/seed{s}/{p}.nc" for name in config["surfaces"]
+                 for s in surface_seeds(config, name) for p in config["operating_points"]}
     expected |= {"results/validation/table2.csv", "results/figures/contact_stiffness_grades.png",
                  "results/figures/fig14_mesh_cycle.png", "results/dynamics/summary.nc",
                  "results/roughgear.sqlite"}
@@ -216,12 +221,14 @@ def test_changing_one_operating_point_reruns_only_what_depends_on_it(completed_r
 
     planned = _rerun_plan(completed_run, tmp_path, change)
     assert planned, "a torque change must rerun something"
-    # the dynamics (all points of a realisation run in one job), the quasi-static tables
-    # (they list the torques), and the gathers and figures that read them
+    # the op2 dynamics (one job per operating point runs every realisation), the
+    # quasi-static tables (they list the torques), and the gathers and figures that read them
     allowed_prefixes = ("results/dynamics/", "results/mesh/grade", "results/figures/", "results/roughgear.sqlite",
                         "results/variants/", "results/validation/grade_")
     assert all(path.startswith(allowed_prefixes) for path in planned), sorted(planned)
     assert all("quasi_static" in path for path in planned if path.startswith("results/mesh/"))
+    runs = [path for path in planned if "/dynamics/" in path and "/seed" in path]
+    assert runs and all(path.endswith("/op2.nc") for path in runs), sorted(runs)
     # and the same in the model variants' trees: their dynamics and quasi-static tables only
     variants = [path for path in planned if path.startswith("results/variants/")]
     assert any("/dynamics/" in path for path in variants)

@@ -92,6 +92,7 @@ wildcard_constraints:
     seed=r"\d+",
     dimension=r"\d+",
     variant="|".join(VARIANTS) or "(?!)",
+    operating_point="|".join(CFG["operating_points"]),
 
 
 def script_code(script):
@@ -101,15 +102,21 @@ def script_code(script):
     return script_sources(path, workflow.basedir)
 
 
-def rule_params(rule):
+def rule_params(rule, **fixed):
     """The params of `rule`: its config slice (roughgear.slices.RULE_SLICES), one entry per
     key, so the scripts read `snakemake.params.<key>`; wildcard-dependent slices are input
-    functions."""
+    functions. `fixed` gives values of the slice's wildcards that a rule of its own fixes
+    (the variant of a variant's dynamics rule)."""
     wildcards = slices.WILDCARD_RULES.get(rule, ())
     if not wildcards:
         return slices.rule_slice(rule, CFG)
     # any valid wildcards, only to learn the slice's keys
-    sample = {"surface": SURFACES[0], "variant": (VARIANTS or [None])[0]}
+    sample = {
+        "surface": SURFACES[0],
+        "variant": (VARIANTS or [None])[0],
+        "operating_point": next(iter(CFG["operating_points"])),
+        **fixed,
+    }
     graded = "deviations" == rule  # its surfaces are those with an accuracy grade
     if graded and not DEVIATION_SURFACES:
         return {}
@@ -117,8 +124,12 @@ def rule_params(rule):
         sample["surface"] = DEVIATION_SURFACES[0]
     if "variant" in wildcards and not VARIANTS:
         return {}
+
+    def value(wc, key):
+        return slices.rule_slice(rule, CFG, **{**dict(wc.items()), **fixed})[key]
+
     return {
-        key: (lambda wc, key=key: slices.rule_slice(rule, CFG, **dict(wc.items()))[key])
+        key: (lambda wc, key=key: value(wc, key))
         for key in slices.rule_slice(rule, CFG, **sample)
     }
 
@@ -128,11 +139,16 @@ def _job_resources(rule, wildcards):
     return job_resources(rule, CFG, **dict(wildcards))
 
 
-def sized(rule, key):
+def sized(rule, key, **fixed):
     """Resource `key` (mem_mb, runtime) of a job of `rule`, from the job's size: grid,
     table points, record samples and RK4 steps, batch runs (roughgear.resources); each
-    job's pair computed once."""
-    return lambda wc: _job_resources(rule, tuple(sorted(wc.items())))[key]
+    job's pair computed once. `fixed`: wildcard values a rule of its own fixes."""
+
+    def value(wc):
+        wildcards = tuple(sorted({**dict(wc.items()), **fixed}.items()))
+        return _job_resources(rule, wildcards)[key]
+
+    return value
 
 
 def topography_file(wc):
@@ -158,23 +174,32 @@ def seeds_of(pattern):
 OPERATING_POINTS = list(CFG["operating_points"])
 
 
+def dynamics_realisations():
+    """The (surface, seed) pairs of the paper's dynamics, in the order of a job's files."""
+    return [(name, seed) for name in GRADES for seed in surface_seeds(CFG, name)]
+
+
 def dynamics_targets():
     return [
         f"results/dynamics/{name}/seed{seed}/{point}.nc"
-        for name in GRADES
-        for seed in surface_seeds(CFG, name)
+        for name, seed in dynamics_realisations()
         for point in OPERATING_POINTS
+    ]
+
+
+def variant_pairs(variant):
+    """The (surface, seed) pairs variant `variant` runs, in the order of a job's files."""
+    return [
+        (name, seed)
+        for name in variant_surfaces(CFG, variant)
+        for seed in variant_seeds(CFG, variant, name)
     ]
 
 
 def variant_targets(variant):
     """Every file of model variant `variant`: its contact tree (if its own), its dynamics."""
     root = f"results/variants/{variant}"
-    pairs = [
-        (name, seed)
-        for name in variant_surfaces(CFG, variant)
-        for seed in variant_seeds(CFG, variant, name)
-    ]
+    pairs = variant_pairs(variant)
     files = [
         f"{root}/dynamics/{name}/seed{seed}/{point}.nc"
         for name, seed in pairs
@@ -222,16 +247,16 @@ def variant_flank(wc):
     return f"results/surfaces/{wc.surface}/seed{wc.seed}.nc"
 
 
-def variant_mesh(wc):
-    """Input function: the mesh tables of the variant's contact tree."""
-    contact = variant_contact(CFG, wc.variant)
-    return f"results/variants/{contact}/mesh/{wc.surface}/seed{wc.seed}.nc"
+def variant_mesh(variant, surface, seed):
+    """The mesh tables of a realisation in the variant's contact tree."""
+    contact = variant_contact(CFG, variant)
+    return f"results/variants/{contact}/mesh/{surface}/seed{seed}.nc"
 
 
-def variant_deviations(wc):
-    """Input function: the flank deviations of a variant with deviations (none otherwise)."""
-    if variant_settings(CFG, wc.variant)["deviations"]:
-        return [f"results/deviations/{wc.surface}/seed{wc.seed}.nc"]
+def variant_deviations(variant, surface, seed):
+    """The flank deviations of a realisation for a variant with deviations (none otherwise)."""
+    if variant_settings(CFG, variant)["deviations"]:
+        return [f"results/deviations/{surface}/seed{seed}.nc"]
     return []
 
 
@@ -239,8 +264,7 @@ def variant_runs(wc):
     """Input function: every run of a variant (its surfaces, seeds and operating points)."""
     return [
         f"results/variants/{wc.variant}/dynamics/{name}/seed{seed}/{point}.nc"
-        for name in variant_surfaces(CFG, wc.variant)
-        for seed in variant_seeds(CFG, wc.variant, name)
+        for name, seed in variant_pairs(wc.variant)
         for point in OPERATING_POINTS
     ]
 

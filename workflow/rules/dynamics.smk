@@ -1,21 +1,25 @@
 # Stage 5: 6-DOF gear dynamics with force-dependent mesh stiffness (paper Eqs. 13-16).
 
 
-# One job per surface and seed runs every operating point: each run takes milliseconds,
-# so one job per point would be dominated by interpreter start-up (about 1 s a job).
+# One job per operating point runs every surface realisation: each run takes milliseconds to
+# a second, so a job per run would be dominated by interpreter start-up, and a job per
+# realisation would rerun every operating point when one point's torque or speed changes.
 rule dynamics:
     input:
-        mesh="results/mesh/{surface}/seed{seed}.nc",
+        mesh=[
+            f"results/mesh/{name}/seed{seed}.nc"
+            for name, seed in dynamics_realisations()
+        ],
         code=script_code("dynamics"),
     output:
-        expand(
-            "results/dynamics/{{surface}}/seed{{seed}}/{operating_point}.nc",
-            operating_point=OPERATING_POINTS,
-        ),
+        [
+            f"results/dynamics/{name}/seed{seed}/{{operating_point}}.nc"
+            for name, seed in dynamics_realisations()
+        ],
     log:
-        "logs/dynamics/{surface}/seed{seed}.log",
+        "logs/dynamics/points/{operating_point}.log",
     benchmark:
-        "benchmarks/jobs/dynamics/{surface}/seed{seed}.tsv"
+        "benchmarks/jobs/dynamics/points/{operating_point}.tsv"
     conda:
         "../envs/roughgear.yaml"
     threads: 1

@@ -116,30 +116,44 @@ rule deviations:
         "../scripts/deviations.py"
 
 
-rule dynamics_variant:
-    input:
-        mesh=variant_mesh,
-        deviations=variant_deviations,
-        code=script_code("dynamics_variant"),
-    output:
-        expand(
-            "results/variants/{{variant}}/dynamics/{{surface}}/seed{{seed}}/{operating_point}.nc",
-            operating_point=OPERATING_POINTS,
-        ),
-    log:
-        "logs/variants/{variant}/dynamics/{surface}/seed{seed}.log",
-    benchmark:
-        "benchmarks/jobs/variants/{variant}/dynamics/{surface}/seed{seed}.tsv"
-    conda:
-        "../envs/roughgear.yaml"
-    threads: 1
-    resources:
-        mem_mb=sized("dynamics_variant", "mem_mb"),
-        runtime=sized("dynamics_variant", "runtime"),
-    params:
-        **rule_params("dynamics_variant"),
-    script:
-        "../scripts/dynamics_variant.py"
+# A variant's dynamics: one job per operating point runs every realisation the variant runs
+# (a rule per variant, since the realisations, the job's outputs, are the variant's).
+for _variant in VARIANTS:
+
+    rule:
+        name:
+            f"dynamics_variant_{_variant}"
+        input:
+            mesh=[
+                variant_mesh(_variant, name, seed)
+                for name, seed in variant_pairs(_variant)
+            ],
+            deviations=[
+                path
+                for name, seed in variant_pairs(_variant)
+                for path in variant_deviations(_variant, name, seed)
+            ],
+            code=script_code("dynamics_variant"),
+        output:
+            [
+                f"results/variants/{_variant}/dynamics/{name}/seed{seed}/{{operating_point}}.nc"
+                for name, seed in variant_pairs(_variant)
+            ],
+        log:
+            f"logs/variants/{_variant}/dynamics/points/{{operating_point}}.log",
+        benchmark:
+            f"benchmarks/jobs/variants/{_variant}/dynamics/points/{{operating_point}}.tsv"
+        conda:
+            "../envs/roughgear.yaml"
+        threads: 1
+        resources:
+            mem_mb=sized("dynamics_variant", "mem_mb", variant=_variant),
+            runtime=sized("dynamics_variant", "runtime", variant=_variant),
+        params:
+            **rule_params("dynamics_variant", variant=_variant),
+            variant=_variant,
+        script:
+            "../scripts/dynamics_variant.py"
 
 
 rule dynamics_summary_variant:
