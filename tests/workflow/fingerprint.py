@@ -15,9 +15,13 @@ variable that is rounding noise of a larger one (the shaft-order lines of a vari
 deviations, 1e-10 m/s2 beside lines of 100 m/s2; a mesh stiffness while contact is lost)
 moves by far more than 1e-12 of itself when a host's BLAS or SVML rounds the last bit
 otherwise. So each sum is compared to 1e-12 of the larger of itself and the rounding its
-elements can carry: sqrt(n) x the RMS element of the largest variable of the file with the
-same units (the variable's own RMS where it has no units). A run's units are read from its
-files (``units`` of each data variable); the reference need not carry them.
+elements can carry, with S the RMS element of the largest variable of the file with the
+same units (the variable's own RMS where it has no units): sqrt(n) S for the sum and the
+weighted sum, 2 S sqrt(sum of squares) for the sum of squares. A run's units are read from
+its files (``units`` of each data variable); the reference need not carry them. What this
+gives up: a variable that is itself noise beside a same-unit one is pinned only to 1e-12
+of that one (the sidebands of a variant without deviations, ~1e-6 m/s2 beside lines of
+~1e3 m/s2, may move by ~1e-9 m/s2 unseen); every other variable is pinned as before.
 """
 
 from __future__ import annotations
@@ -78,9 +82,12 @@ def fingerprint(results: Path) -> dict:
 
 
 def _rms(numbers: dict) -> float:
-    """RMS element of a variable from its fingerprint (0 for an empty one)."""
+    """RMS element of a variable from its fingerprint (0 for an empty, a text or an
+    overflowing one)."""
     n = math.prod(numbers["shape"])
-    return math.sqrt(numbers["sum_squares"] / n) if n else 0.0
+    if not n or not math.isfinite(numbers.get("sum_squares", math.nan)):
+        return 0.0
+    return math.sqrt(numbers["sum_squares"] / n)
 
 
 def _rounding_scales(entry: dict, other: dict) -> dict[str, float]:
@@ -90,7 +97,7 @@ def _rounding_scales(entry: dict, other: dict) -> dict[str, float]:
     for var, numbers in entry.items():
         if "units" in numbers:
             by_unit[numbers["units"]] = max(by_unit.get(numbers["units"], 0.0), _rms(numbers),
-                                            _rms(other.get(var, numbers)))
+                                            _rms(other.get(var, {"shape": [0]})))
     return {var: by_unit.get(numbers.get("units"), _rms(numbers))
             for var, numbers in entry.items() if "sum_squares" in numbers}
 
@@ -115,9 +122,9 @@ def differences(got: dict, expected: dict, rtol: float = 1e-12) -> list[str]:
                 if isinstance(x, float):
                     root_n = math.sqrt(math.prod(a["shape"]))
                     scale = scales.get(var, 0.0)
-                    if key == "sum_squares":  # d(sum x^2) = 2 sum x dx
-                        floor = 2.0 * root_n * scale * math.sqrt(max(x, y, 0.0))
-                    else:
+                    if key == "sum_squares":  # d(sum x^2) = 2 sum x dx ~ 2 |x| |dx|
+                        floor = 2.0 * scale * math.sqrt(max(x, y, 0.0))
+                    else:  # sum dx ~ sqrt(n) |dx|
                         floor = root_n * scale
                     if abs(x - y) > rtol * max(abs(x), abs(y), floor):
                         problems.append(f"{name} {var} {key}: {x!r} != {y!r}")
