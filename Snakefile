@@ -27,7 +27,8 @@
 #   results/validation/vibration.csv              measured vs simulated vibration (only with validation.measured_vibration)
 #   results/figures/vibration_measured.png        Figs. 16-17 with the measured RMS (only with measured files)
 #   results/figures/*.png                         figures, registered with the report
-# Logs mirror outputs under logs/, job benchmarks under benchmarks/jobs/.
+# Logs mirror outputs under logs/, job benchmarks under benchmarks/jobs/ (a dynamics job, one
+# operating point over every realisation: logs/.../dynamics/points/{operating_point}.log).
 from snakemake.utils import min_version
 
 min_version("9.0")

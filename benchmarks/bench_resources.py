@@ -6,7 +6,9 @@ wall time beside the ``mem_mb`` and estimated ``seconds`` that ``roughgear.resou
 gives the job of that size, and the ratios. Two sizes per kind:
 
 - dynamics: the 182-period record of the default config at 2000 rpm (7800 samples) and
-  at 20 rpm (780,000 samples), one operating point on the smooth-Hertz table;
+  at 20 rpm (780,000 samples), one operating point on the smooth-Hertz table (a job of one
+  operating point over one realisation; the stage's jobs run every realisation, and their
+  request grows with the count);
 - mesh tables: the default grids (201 positions, 200 x 200 cycle x forces, 400
   deflections) and 700 points a side, the three contact models.
 
@@ -36,6 +38,9 @@ def _config(kind: str, size: float) -> dict:
     config = copy.deepcopy(load_config(ROOT / "config" / "config.yaml"))
     if kind == "dynamics":
         config["operating_points"] = {"op1": {"torque": 250.0, "speed_rpm": float(size)}}
+        # one realisation: the job of the one operating point is then the one run measured
+        config["surfaces"] = {"grade6": config["surfaces"]["grade6"]}
+        config["surface_defaults"]["realisations"] = 1
         config["variants"] = {}
         config["maps"]["variants"] = []
         config["dynamics"]["figure_operating_point"] = "op1"
@@ -98,7 +103,7 @@ def main() -> None:
     print(f"{'job':<34s} {'asked MB':>9s} {'peak MB':>9s} {'ratio':>6s}   {'estimate s':>10s} "
           f"{'measured s':>10s} {'ratio':>6s}   {'runtime asked':>13s}")
     for kind, size in CASES:
-        declared = job_resources(kind, _config(kind, size), surface="grade6")
+        declared = job_resources(kind, _config(kind, size), surface="grade6", operating_point="op1")
         out = subprocess.run([sys.executable, __file__, "--child", kind, str(size)], check=True,
                              capture_output=True, text=True, cwd=ROOT).stdout.strip().splitlines()[-1]
         measured = json.loads(out)

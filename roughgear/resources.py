@@ -165,8 +165,8 @@ def job_resources(rule: str, config: Mapping[str, Any], **wildcards: str) -> dic
 def plan_estimate(config: Mapping[str, Any]) -> dict[str, float]:
     """The jobs of a study and their estimated CPU time, from the config alone.
 
-    Counts the per-realisation jobs (surfaces to dynamics, the variants' trees, the
-    deviations), the map parts, the sensitivity batches and the BEM solves, plus
+    Counts the per-realisation jobs (surfaces to mesh tables, the variants' trees, the
+    deviations), the dynamics jobs (one per operating point), the map parts, the sensitivity batches and the BEM solves, plus
     :data:`_FIXED_JOBS` gathers and figures, and sums each job's estimated seconds
     (:func:`job_resources`). Returns ``jobs``, ``cpu_seconds`` and, per family, ``jobs_<family>``.
     """

@@ -65,3 +65,18 @@ def test_writer_refuses_variables_without_units(tmp_path):
     with pytest.raises(ValueError, match="lacks attribute"):
         write_netcdf(bare, tmp_path / "bare.nc")
     assert not list(tmp_path.iterdir())  # nothing half-written
+
+
+def test_a_dynamics_input_of_another_realisation_is_refused():
+    # a job of one operating point pairs its inputs and outputs by position; the pairing
+    # is checked from the input's surface and seed before anything is computed
+    from roughgear.stages.dynamics import check_realisation
+
+    tables = xr.Dataset(attrs={"surface": "grade6", "seed": 1})
+    check_realisation(tables, "mesh/grade6/seed1.nc", "results/dynamics/grade6/seed1/op2.nc")
+    with pytest.raises(DataError, match=r"mesh/grade6/seed1.nc: realisation grade6 seed1, .*"
+                                        r"allowed: grade6 seed2"):
+        check_realisation(tables, "mesh/grade6/seed1.nc", "results/dynamics/grade6/seed2/op2.nc")
+    with pytest.raises(DataError, match="allowed: grade5 seed1"):
+        check_realisation(tables, "mesh/grade6/seed1.nc",
+                          "results/variants/complete/dynamics/grade5/seed1/op2.nc")

@@ -11,7 +11,8 @@ materialises about twenty arrays of the contacts' size, this kernel none.
 One host caveat: on a CPU with AVX-512 numpy evaluates ``arccos`` and ``power`` by Intel's
 SVML, which is not correctly rounded, while this kernel calls the C library; there the two
 paths agree to the last bits of a few contacts, not bit for bit (the tests check which
-kind of host they run on). This project's machines (AMD EPYC, x86-64-v3) have no AVX-512.
+kind of host they run on). This project's machines are AMD EPYC, some without AVX-512
+(x86-64-v3, bit for bit) and some with it (2026-12-24: avx512f, a few ulp).
 
 Imported only when the compiled path runs (numba's import costs about 0.3 s, more than a
 small sweep takes), with its machine code cached on disk (``cache=True``).

@@ -1,7 +1,8 @@
 """Stage 5 jobs: 6-DOF gear dynamics with force-dependent mesh stiffness (paper Eqs. 13-16).
 
-One job per surface, seed and operating point: the stage-4 pair force table drives the
-compiled integrator; the steady-state record is written at the output rate with its
+One job per operating point runs every surface realisation (a changed torque or speed
+reruns that point's job only): the stage-4 pair force table drives the compiled
+integrator; the steady-state record is written at the output rate with its
 spectrum and the scalar metrics the maps and the database use. A gather job collects the
 scalars and spectra of every run for the figures.
 """
@@ -16,16 +17,38 @@ import xarray as xr
 
 from roughgear.dynamics import DOF_NAMES, PairForceTable, PairSeparation
 from roughgear.dynamics.run import operating_point as run_operating_point
-from roughgear.errors import NumericalError
+from roughgear.errors import DataError, NumericalError
 from roughgear.gear.geometry import GearPair, gear_geometry
 from roughgear.io import check_finite, provenance_attributes
 from roughgear.variables import describe
 
-__all__ = ["dynamics_job", "dynamics_summary_job", "variant_dynamics_job",
+__all__ = ["check_realisation", "dynamics_job", "dynamics_summary_job", "variant_dynamics_job",
            "variant_dynamics_summary_job", "SCALARS"]
 
 SCALARS = ("rms_acceleration", "peak_to_peak_acceleration", "max_mesh_stiffness",
            "mean_mesh_stiffness", "min_mesh_stiffness", "mesh_frequency")
+
+
+def check_realisation(dataset: xr.Dataset, source: str, output: str) -> None:
+    """Refuse an input whose realisation is not the output's.
+
+    A dynamics job of one operating point pairs its inputs (mesh tables, deviations) with
+    its outputs ``.../{surface}/seed{seed}/{operating_point}.nc`` by position; this checks
+    the pairing from the input's ``surface`` and ``seed`` attributes.
+
+    Raises
+    ------
+    DataError
+        Naming ``source``, its realisation and the output's.
+    """
+    from pathlib import PurePath
+
+    parts = PurePath(output).parts
+    wanted = (parts[-3], parts[-2])
+    found = (str(dataset.attrs.get("surface", "")), f"seed{dataset.attrs.get('seed', '')}")
+    if found != wanted:
+        raise DataError(f"{source}: realisation {found[0]} {found[1]}, but it is the input of "
+                        f"{output}; allowed: {wanted[0]} {wanted[1]}")
 
 
 def dynamics_job(mesh_ds: xr.Dataset, *, gear: Mapping[str, Any], dynamics: Mapping[str, Any],
@@ -213,8 +236,9 @@ def variant_dynamics_job(mesh_ds: xr.Dataset, separation: PairSeparation | None,
     spectrum, RMS, peak-to-peak and harmonics are those of the whole record; the time
     series hold its first ``dynamics["record_periods"]`` mesh periods (a hunting period of
     every variable would be several MB per run). ``static_p2p`` caches the static
-    transmission error's peak-to-peak by torque across the operating points of a job (it
-    does not depend on the speed): it is read and filled.
+    transmission error's peak-to-peak by torque for a caller that runs several speeds of
+    one realisation (it does not depend on the speed): it is read and filled. The stage's
+    jobs run one operating point each and pass none.
 
     Returns
     -------

@@ -105,7 +105,7 @@ def test_mesh_tables_and_quasi_static_for_every_grade(completed_run):
     assert png.read_bytes()[:4] == b"\x89PNG"
 
 
-def test_changing_one_grade_reruns_only_that_grade(completed_run, tmp_path):
+def test_changing_one_grade_reruns_its_chain_the_dynamics_and_the_gathers(completed_run, tmp_path):
     workdir = copy_project(tmp_path)
     shutil.copytree(completed_run / "results", workdir / "results")
     shutil.copytree(completed_run / ".snakemake", workdir / ".snakemake")

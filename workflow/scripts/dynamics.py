@@ -4,7 +4,7 @@ same realisation order)."""
 
 from roughgear.io import read_netcdf, write_netcdf
 from roughgear.scripting import script_logging
-from roughgear.stages.dynamics import dynamics_job
+from roughgear.stages.dynamics import check_realisation, dynamics_job
 
 with script_logging(snakemake.log[0]) as log:
     params = snakemake.params.dynamics
@@ -12,6 +12,7 @@ with script_logging(snakemake.log[0]) as log:
     beyond = {}
     for mesh, path in zip(snakemake.input.mesh, snakemake.output, strict=True):
         tables = read_netcdf(mesh, required=("pair_force",))
+        check_realisation(tables, mesh, path)
         realisation = f"{tables.attrs.get('surface', '')} seed {tables.attrs.get('seed', '')}"
         dataset = dynamics_job(tables, gear=params["gear"], dynamics=params["dynamics"],
                                operating_point=params["operating_point"], name=name)

@@ -6,7 +6,7 @@ outputs in the same realisation order)."""
 from roughgear.io import read_netcdf, write_netcdf
 from roughgear.scripting import script_logging
 from roughgear.stages.deviations import separation_from_dataset
-from roughgear.stages.dynamics import variant_dynamics_job
+from roughgear.stages.dynamics import check_realisation, variant_dynamics_job
 
 with script_logging(snakemake.log[0]) as log:
     params = snakemake.params.dynamics
@@ -17,8 +17,11 @@ with script_logging(snakemake.log[0]) as log:
     for mesh, deviation_file, path in zip(snakemake.input.mesh, deviation_files, snakemake.output,
                                           strict=True):
         tables = read_netcdf(mesh, required=("pair_force",))
+        check_realisation(tables, mesh, path)
         deviations = (None if deviation_file is None
                       else read_netcdf(deviation_file, required=("separation",)))
+        if deviations is not None:
+            check_realisation(deviations, deviation_file, path)
         separation = None if deviations is None else separation_from_dataset(deviations)
         realisation = f"{tables.attrs.get('surface', '')} seed {tables.attrs.get('seed', '')}"
         dataset = variant_dynamics_job(tables, separation, gear=params["gear"], dynamics=params["dynamics"],
