@@ -378,7 +378,10 @@ def map_part(settings: ChainSettings, *, dimension: float, roughness: Sequence[f
     (:meth:`roughgear.asperity.AsperityCatalogue.scaled`); so does the sum of two flanks
     of a model variant, whose flanks both scale so. Runs made: the base operating
     point at every G (Figs. 21e, 22); the torque and speed sweeps at the base G (every D)
-    and at the base D (every G) (Figs. 21a-d); the traces of Fig. 20 at the base D.
+    and at the base D (every G) (Figs. 21a-d); the traces of Fig. 20 at the base D. A
+    sweep value equal to the base point's (the default grids hold 300 N m and 1000 rpm)
+    takes the base run's result: a run is a function of its inputs, so running it again
+    would give the same numbers (11 % of the default maps' runs).
 
     A variant's part runs its contact (flanks, material, contact law) and, with deviations,
     the deviations of one grade (:func:`separation_of`, the same for every (D, G) of the
@@ -429,10 +432,15 @@ def map_part(settings: ChainSettings, *, dimension: float, roughness: Sequence[f
             for i, value in enumerate(values):
                 torque = value if axis == "torque" else base["torque"]
                 speed = value if axis == "speed" else base["speed_rpm"]
-                out, sweep_metrics = _point_run(
-                    tables, settings, model, torque, speed,
-                    f"{label}map D = {dimension:g} G = {g:g} seed {seed} T = {torque:g} "
-                    f"S = {speed:g}", separation)
+                if torque == base["torque"] and speed == base["speed_rpm"]:
+                    # the base point itself (a sweep that passes through it): the same
+                    # inputs as the run above, so the same numbers, not run again
+                    out, sweep_metrics = result, metrics
+                else:
+                    out, sweep_metrics = _point_run(
+                        tables, settings, model, torque, speed,
+                        f"{label}map D = {dimension:g} G = {g:g} seed {seed} T = {torque:g} "
+                        f"S = {speed:g}", separation)
                 for m in MAP_METRICS:
                     sweeps[axis][m][i, j] = getattr(sweep_metrics, m)
                 if j == base_g and is_base_dimension:
