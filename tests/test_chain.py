@@ -198,3 +198,38 @@ def test_a_variants_maps_run_through_part_gather_figures_and_database(config, tm
     assert set(files[variant]["maps"]) == {"fig20", "fig21", "fig22"}
     rows = maps_table(gathered, variant)
     assert set(rows["variant"]) == {variant} and len(rows) > 100
+
+
+def test_a_map_sweep_through_the_base_point_takes_the_base_run(config, monkeypatch):
+    # the test grids hold the base point (300 N m, 1000 rpm): its sweep entries come from
+    # the base run, one run fewer per sweep, with the numbers a run of its own gives
+    settings = chain.ChainSettings.from_slice(slices.chain_slice(config))
+    maps = config["maps"]
+    base = {**maps["base"], "fractal_dimension": 2.5}
+    calls = []
+    run = chain._point_run
+
+    def counted(*args, **kwargs):
+        calls.append(args[3:5])
+        return run(*args, **kwargs)
+
+    monkeypatch.setattr(chain, "_point_run", counted)
+    part = chain.map_part(settings, dimension=2.5, roughness=maps["fractal_roughness"],
+                          torques=maps["torque"], speeds=maps["speed_rpm"], base=base, seed=0,
+                          trace_periods=2)
+    n_g = len(maps["fractal_roughness"])
+    assert (base["torque"], base["speed_rpm"]) in calls
+    # every G: the base run and both sweeps, less the two entries at the base point
+    assert len(calls) == n_g * (1 + len(maps["torque"]) + len(maps["speed_rpm"]) - 2)
+    i_t = maps["torque"].index(base["torque"])
+    i_s = maps["speed_rpm"].index(base["speed_rpm"])
+    spec = settings.spec(2.5, maps["fractal_roughness"][-1])
+    catalogue = chain.catalogue_of(settings.spec(2.5, maps["fractal_roughness"][0]),
+                                   settings.base_seed, 0)
+    catalogue = catalogue.scaled((maps["fractal_roughness"][-1] / maps["fractal_roughness"][0]) ** 0.5)
+    model = settings.dynamics["contact_model"]
+    tables = chain.point_tables(catalogue, spec, settings, model)
+    _, own = run(tables, settings, model, base["torque"], base["speed_rpm"], "own run")
+    for m in chain.MAP_METRICS:
+        assert part.torque_sweep[m][i_t, -1] == getattr(own, m) == part.at_base[m][-1]
+        assert part.speed_sweep[m][i_s, -1] == getattr(own, m)
