@@ -708,8 +708,9 @@ def _run(y0, force_prev0, model, lookup, grid, plan, samples, record):
                                 else:
                                     ie, ae = _search(epos, sj)
                                 ae = min(max(ae, 0.0), 1.0)
-                                row = hunt_row[j]
-                                ej = etab[row, ie] + ae * (etab[row, ie + 1] - etab[row, ie])
+                                row = np.uintp(hunt_row[j])
+                                eu = np.uintp(ie)
+                                ej = etab[row, eu] + ae * (etab[row, eu + np.uintp(1)] - etab[row, eu])
                                 sep[j] = ej
                                 if ej < e_min:
                                     e_min = ej
@@ -748,11 +749,13 @@ def _run(y0, force_prev0, model, lookup, grid, plan, samples, record):
                                     else:
                                         jd, bd = _hunt(tdef, dj, pair_cell[j])
                                         pair_cell[j] = jd
-                                    ip = cell_i[j]
+                                    iu = np.uintp(cell_i[j])
+                                    ju = np.uintp(jd)
+                                    one = np.uintp(1)
                                     ap = cell_a[j]
-                                    f0 = tforce[ip, jd] + bd * (tforce[ip, jd + 1] - tforce[ip, jd])
-                                    f1 = tforce[ip + 1, jd] + bd * (tforce[ip + 1, jd + 1]
-                                                                    - tforce[ip + 1, jd])
+                                    f0 = tforce[iu, ju] + bd * (tforce[iu, ju + one] - tforce[iu, ju])
+                                    f1 = tforce[iu + one, ju] + bd * (tforce[iu + one, ju + one]
+                                                                      - tforce[iu + one, ju])
                                     f_el += f0 + ap * (f1 - f0)
                     elif lam > 0.0:
                         if update:
@@ -763,12 +766,18 @@ def _run(y0, force_prev0, model, lookup, grid, plan, samples, record):
                             else:
                                 jd, bd = _hunt(tdef, lam, mesh_cell)
                                 mesh_cell = jd
+                            # unsigned indices: numba checks every signed index for
+                            # wraparound (a negative index counts from the end), which
+                            # costs instructions at each of these look-ups (7 % of a step's
+                            # instructions under callgrind, 2-4 % of its time)
+                            ju = np.uintp(jd)
+                            one = np.uintp(1)
                             for j in range(n_pairs):
-                                ip = cell_i[j]
+                                iu = np.uintp(cell_i[j])
                                 ap = cell_a[j]
-                                f0 = tforce[ip, jd] + bd * (tforce[ip, jd + 1] - tforce[ip, jd])
-                                f1 = tforce[ip + 1, jd] + bd * (tforce[ip + 1, jd + 1]
-                                                                - tforce[ip + 1, jd])
+                                f0 = tforce[iu, ju] + bd * (tforce[iu, ju + one] - tforce[iu, ju])
+                                f1 = tforce[iu + one, ju] + bd * (tforce[iu + one, ju + one]
+                                                                  - tforce[iu + one, ju])
                                 f_el += f0 + ap * (f1 - f0)
                     # in contact while the first pair touches: lambda > min_j e_j
                     f = dynamic_mesh_force(f_el, lam - e_min, lamd, c_m)
