@@ -16,6 +16,9 @@ T_m: 409.750 m/s^2), development machine: compiled default step -3.2e-4; RK45 rt
 +9.2e-3 (fails 0.5 % against the compiled result), 5e-5 +2.6e-3 (passes, ratio ~240x),
 3e-5 +1.2e-4 (~275x; the error changes sign near here), 1e-5 -7.0e-4 (~330x). 1e-5 is used:
 the loosest decade whose error is of the compiled default's size, not a lucky cancellation.
+The fast path is the best of 5 runs in one process, as the dynamics, map and Sobol jobs
+run several each; a process's first run also pays the page faults of its output arrays,
+about 2.5 ms at this size (benchmarks/full_reproduction.md, "2026-12-24").
 Run: python benchmarks/bench_dynamics.py
 """
 
