@@ -17,8 +17,9 @@ T_m: 409.750 m/s^2), development machine: compiled default step -3.2e-4; RK45 rt
 3e-5 +1.2e-4 (~275x; the error changes sign near here), 1e-5 -7.0e-4 (~330x). 1e-5 is used:
 the loosest decade whose error is of the compiled default's size, not a lucky cancellation.
 The fast path is the best of 5 runs in one process, as the dynamics, map and Sobol jobs
-run several each; a process's first run also pays the page faults of its output arrays,
-about 2.5 ms at this size (benchmarks/full_reproduction.md, "2026-12-24").
+run several each; the first two or three runs of a process also pay page faults for their
+output arrays (measured 500-1000 faults and 10.4-11.6 ms for the first two, against 1 fault
+and 9.2 ms once the allocator keeps the block; benchmarks/full_reproduction.md, "2026-12-24").
 Run: python benchmarks/bench_dynamics.py
 """
 
