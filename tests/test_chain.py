@@ -229,7 +229,12 @@ def test_a_map_sweep_through_the_base_point_takes_the_base_run(config, monkeypat
     catalogue = catalogue.scaled((maps["fractal_roughness"][-1] / maps["fractal_roughness"][0]) ** 0.5)
     model = settings.dynamics["contact_model"]
     tables = chain.point_tables(catalogue, spec, settings, model)
-    _, own = run(tables, settings, model, base["torque"], base["speed_rpm"], "own run")
+    own_result, own = run(tables, settings, model, base["torque"], base["speed_rpm"], "own run")
     for m in chain.MAP_METRICS:
         assert part.torque_sweep[m][i_t, -1] == getattr(own, m) == part.at_base[m][-1]
         assert part.speed_sweep[m][i_s, -1] == getattr(own, m)
+    # the Fig. 20 traces at the base point (base D, base G = the last here) are its trace
+    assert maps["fractal_roughness"][-1] == base["fractal_roughness"]
+    trace = chain._trace(own_result, part.trace_base.size, float(settings.dynamics["output_rate"]))
+    np.testing.assert_array_equal(part.trace_torque[i_t], trace)
+    np.testing.assert_array_equal(part.trace_speed[i_s], trace)

@@ -313,16 +313,18 @@ def _blocks(n: int, widths: tuple[int, ...]) -> list[NDArray[np.float64]]:
     """Zeroed float64 arrays of shapes (n, w) (w = 1: (n,)), views of one allocation.
 
     Memory the process has not touched before costs a page fault per 4 KiB page at its
-    first write: about 2.5 ms of a 12 ms run of 50,000 samples. glibc's malloc keeps a
+    first write: about 2.6 ms of a 12 ms run of 50,000 samples. glibc's malloc keeps a
     freed block for reuse when it is no larger than the largest block freed so far (its
-    mmap threshold adapts, up to 32 MiB) and trims its heap only beyond twice that; ten
-    separate arrays of up to 2.4 MiB were trimmed away after each run and faulted in again
-    by the next, one block of them (9.6 MiB at 50,000 samples) stays and is reused, so
-    the second and later runs of a process (a map part, a Sobol batch, a dynamics job)
-    fault almost none (measured at 2000 rpm: 1745 -> 1 minor faults and 12.0 -> 9.2 ms per
-    run; the values written are the same). Where the block is mapped afresh (a first run,
-    a record over 32 MiB), it is large enough (over 4 MiB) for numpy to advise huge pages,
-    which fault once per 2 MiB. The views are contiguous; keeping one alive keeps the block.
+    mmap threshold adapts, up to 32 MiB) and trims its heap only beyond twice that: nine
+    separate float64 arrays of up to 2.4 MB were trimmed away after every run and faulted
+    in again by the next; one block of them (9.6 MB at 50,000 samples) stays in the heap
+    from the third run of a process on (the first is mapped apart, the second grows the
+    heap), so a map part, a Sobol batch or a dynamics job faults almost none after its
+    first two runs (measured at 2000 rpm: 1745 -> 1 minor faults and 12.0 -> 9.2 ms per
+    run once settled, 500-1000 faults in each of the first two; the values written are
+    the same). Where transparent huge pages are enabled, numpy advises them for a block
+    over 4 MiB, which saves some faults of a block mapped afresh. The views are
+    contiguous; keeping one alive keeps the block (8 % of it is internal columns).
     """
     block = np.zeros(n * sum(widths))
     out, start = [], 0
