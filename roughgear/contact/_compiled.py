@@ -46,14 +46,16 @@ def _power(w, coefficient, exponent):
 
 @numba.njit(cache=True, error_model="numpy")
 def _count_at_least(flats, h, lo, hi):
-    """Number of the decreasing ``flats`` >= h, searched in [lo, hi)."""
+    """Number of the decreasing ``flats`` >= h, searched in [lo, hi) (unsigned, as below)."""
+    lo = np.uintp(lo)
+    hi = np.uintp(hi)
     while lo < hi:
-        mid = (lo + hi) >> 1
+        mid = (lo + hi) >> np.uintp(1)
         if flats[mid] >= h:
-            lo = mid + 1
+            lo = mid + np.uintp(1)
         else:
             hi = mid
-    return lo
+    return np.int64(lo)
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -110,8 +112,8 @@ def sweep(heights, basin_start, basin_size, node_height, flats, spacing_x, spaci
         first = _count_at_least(flats, a, 0, n)  # the first level below the peak
         if first == n:
             break  # this and every lower peak touch no flat
-        for k in range(first, n + 1):
-            hist[k] = 0
+        for level in range(first, n + 1):
+            hist[np.uintp(level)] = 0
         # unsigned indices below: numba checks every signed index for wraparound (a
         # negative index counts from the end), instructions at each access of these loops
         # (about 9 % of the sweep's time; the same values, so the same bits)
