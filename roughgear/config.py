@@ -43,6 +43,7 @@ __all__ = [
     "surface_parameters",
     "surface_seeds",
     "surface_names",
+    "realisations",
     "is_measured",
     "specimen_names",
     "material_parameters",
@@ -751,6 +752,17 @@ def variant_seeds(config: Mapping[str, Any], name: str, surface: str) -> list[in
     """The realisations of ``surface`` variant ``name`` runs for."""
     chosen = config["variants"][name]["seeds"]
     return [seed for seed in surface_seeds(config, surface) if chosen is None or seed in chosen]
+
+
+def realisations(config: Mapping[str, Any], variant: str | None = None) -> list[tuple[str, int]]:
+    """The (surface, seed) pairs whose dynamics a model runs, in config order: the paper's
+    model (``variant`` None) every configured surface and seed, a variant its own
+    (:func:`variant_surfaces`, :func:`variant_seeds`). A dynamics job of one operating point
+    runs them all, its files in this order."""
+    if variant is None:
+        return [(name, seed) for name in config["surfaces"] for seed in surface_seeds(config, name)]
+    return [(name, seed) for name in variant_surfaces(config, variant)
+            for seed in variant_seeds(config, variant, name)]
 
 
 def variant_settings(config: Mapping[str, Any], name: str) -> dict[str, Any]:

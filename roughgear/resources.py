@@ -126,14 +126,10 @@ def job_resources(rule: str, config: Mapping[str, Any], **wildcards: str) -> dic
         # one operating point, every realisation (the paper's graded surfaces, or the variant's)
         speed = [float(config["operating_points"][wildcards["operating_point"]]["speed_rpm"])]
         if rule == "dynamics":
-            realisations = sum(len(cfg.surface_seeds(config, name)) for name in config["surfaces"])
-            return dynamics_job(_runs(config, speed, False, geometry) * realisations)
-        variant = wildcards["variant"]
-        realisations = sum(len(cfg.variant_seeds(config, variant, name))
-                           for name in cfg.variant_surfaces(config, variant))
+            return dynamics_job(_runs(config, speed, False, geometry) * len(cfg.realisations(config)))
+        n = len(cfg.realisations(config, wildcards["variant"]))
         # the hunting record, and its static transmission error over a hunting period
-        return dynamics_job(_runs(config, speed, True, geometry) * realisations,
-                            extra_seconds=5.0 * realisations)
+        return dynamics_job(_runs(config, speed, True, geometry) * n, extra_seconds=5.0 * n)
     if rule in ("map_part", "map_part_variant"):
         maps = config["maps"]
         hunting = rule == "map_part_variant"  # a variant's runs record its hunting periods
@@ -166,7 +162,8 @@ def plan_estimate(config: Mapping[str, Any]) -> dict[str, float]:
     """The jobs of a study and their estimated CPU time, from the config alone.
 
     Counts the per-realisation jobs (surfaces to mesh tables, the variants' trees, the
-    deviations), the dynamics jobs (one per operating point), the map parts, the sensitivity batches and the BEM solves, plus
+    deviations), the dynamics jobs (one per operating point), the map parts, the
+    sensitivity batches and the BEM solves, plus
     :data:`_FIXED_JOBS` gathers and figures, and sums each job's estimated seconds
     (:func:`job_resources`). Returns ``jobs``, ``cpu_seconds`` and, per family, ``jobs_<family>``.
     """

@@ -257,8 +257,7 @@ def variant_dynamics_parameters(config: Config, variant: str, operating_point: s
     deviations are inputs)."""
     settings = config["deviations"]
     return canonical({
-        "gear": config["gear"], "dynamics": dynamics_options(config),
-        "operating_point": config["operating_points"][operating_point],
+        **dynamics_parameters(config, operating_point),
         "deviations": {key: settings[key] for key in ("hunting_periods", "sideband_orders",
                                                       "static_samples_per_period")},
         "with_deviations": variant_settings(config, variant)["deviations"],

@@ -245,15 +245,19 @@ def realisation_ra(spec: SurfaceSpec, base_seed: int, seeds: Iterable[int]) -> N
     :func:`roughness_parameters`' ``Ra``, the same operations, without the higher moments
     (its ``z**3`` and ``z**4`` cost three quarters of a 512 x 512 evaluation).
     """
-    return np.array([_arithmetic_mean_deviation(surface_height(spec, base_seed, seed))
+    return np.array([_arithmetic_mean_deviation(_centred(surface_height(spec, base_seed, seed)))
                      for seed in seeds])
 
 
-def _arithmetic_mean_deviation(height: NDArray[np.float64]) -> float:
-    """Ra of :func:`roughness_parameters`: mean |z - mean z| [m]."""
+def _centred(height: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Heights less their arithmetic mean (the mean plane of ISO 25178) [m]."""
     z = np.asarray(height, dtype=np.float64)
-    z = z - z.mean()
-    return float(np.mean(np.abs(z)))
+    return z - z.mean()
+
+
+def _arithmetic_mean_deviation(centred: NDArray[np.float64]) -> float:
+    """Ra: mean |z| of heights about their mean plane (:func:`_centred`) [m]."""
+    return float(np.mean(np.abs(centred)))
 
 
 def _amplitude_prefactor(spec: SurfaceSpec) -> float:
@@ -363,11 +367,10 @@ def roughness_parameters(height: NDArray[np.float64]) -> dict[str, float]:
         Gaussian), ``Sp`` (highest peak), ``Sv`` (deepest pit, positive), ``Sz`` = Sp + Sv;
         lengths in m.
     """
-    z = np.asarray(height, dtype=np.float64)
-    z = z - z.mean()
+    z = _centred(height)
     sq = float(np.sqrt(np.mean(z**2)))
     return {
-        "Ra": _arithmetic_mean_deviation(height),
+        "Ra": _arithmetic_mean_deviation(z),
         "Sq": sq,
         "Ssk": float(np.mean(z**3) / sq**3),
         "Sku": float(np.mean(z**4) / sq**4),

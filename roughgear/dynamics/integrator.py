@@ -611,6 +611,7 @@ def _run(y0, force_prev0, model, lookup, grid, plan, samples, record):
     e_uniform = lookup.separation_uniform
     e_inv = lookup.separation_inverse_step
     zero = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    one = np.uintp(1)  # of the unsigned table indices (see the mesh force below)
 
     x = _tuple6(y0[:6])
     v = _tuple6(y0[6:])
@@ -734,7 +735,7 @@ def _run(y0, force_prev0, model, lookup, grid, plan, samples, record):
                                 ae = min(max(ae, 0.0), 1.0)
                                 row = np.uintp(hunt_row[j])
                                 eu = np.uintp(ie)
-                                ej = etab[row, eu] + ae * (etab[row, eu + np.uintp(1)] - etab[row, eu])
+                                ej = etab[row, eu] + ae * (etab[row, eu + one] - etab[row, eu])
                                 sep[j] = ej
                                 if ej < e_min:
                                     e_min = ej
@@ -775,7 +776,6 @@ def _run(y0, force_prev0, model, lookup, grid, plan, samples, record):
                                         pair_cell[j] = jd
                                     iu = np.uintp(cell_i[j])
                                     ju = np.uintp(jd)
-                                    one = np.uintp(1)
                                     ap = cell_a[j]
                                     f0 = tforce[iu, ju] + bd * (tforce[iu, ju + one] - tforce[iu, ju])
                                     f1 = tforce[iu + one, ju] + bd * (tforce[iu + one, ju + one]
@@ -795,7 +795,6 @@ def _run(y0, force_prev0, model, lookup, grid, plan, samples, record):
                             # costs instructions at each of these look-ups (7 % of a step's
                             # instructions under callgrind, 2-4 % of its time)
                             ju = np.uintp(jd)
-                            one = np.uintp(1)
                             for j in range(n_pairs):
                                 iu = np.uintp(cell_i[j])
                                 ap = cell_a[j]

@@ -29,12 +29,17 @@ SCALARS = ("rms_acceleration", "peak_to_peak_acceleration", "max_mesh_stiffness"
            "mean_mesh_stiffness", "min_mesh_stiffness", "mesh_frequency")
 
 
-def check_realisation(dataset: xr.Dataset, source: str, output: str) -> None:
-    """Refuse an input whose realisation is not the output's.
+def check_realisation(dataset: xr.Dataset, source: str, output: str) -> str:
+    """Refuse an input whose realisation is not the output's; return the realisation.
 
     A dynamics job of one operating point pairs its inputs (mesh tables, deviations) with
     its outputs ``.../{surface}/seed{seed}/{operating_point}.nc`` by position; this checks
     the pairing from the input's ``surface`` and ``seed`` attributes.
+
+    Returns
+    -------
+    str
+        ``"{surface} seed{seed}"``, for the job's log.
 
     Raises
     ------
@@ -49,6 +54,7 @@ def check_realisation(dataset: xr.Dataset, source: str, output: str) -> None:
     if found != wanted:
         raise DataError(f"{source}: realisation {found[0]} {found[1]}, but it is the input of "
                         f"{output}; allowed: {wanted[0]} {wanted[1]}")
+    return f"{found[0]} {found[1]}"
 
 
 def dynamics_job(mesh_ds: xr.Dataset, *, gear: Mapping[str, Any], dynamics: Mapping[str, Any],
@@ -225,7 +231,6 @@ def variant_dynamics_job(mesh_ds: xr.Dataset, separation: PairSeparation | None,
                          gear: Mapping[str, Any], dynamics: Mapping[str, Any],
                          deviations: Mapping[str, Any], operating_point: Mapping[str, float],
                          name: str = "", variant: str = "",
-                         static_p2p: Mapping[float, float] | None = None,
                          accuracy: Mapping[str, Any] | None = None) -> xr.Dataset:
     """A model variant's run at one operating point: whole hunting periods, shaft-order lines.
 
@@ -235,10 +240,7 @@ def variant_dynamics_job(mesh_ds: xr.Dataset, separation: PairSeparation | None,
     deviations file's ``accuracy_grade`` and ``deviation_fraction``, recorded). The
     spectrum, RMS, peak-to-peak and harmonics are those of the whole record; the time
     series hold its first ``dynamics["record_periods"]`` mesh periods (a hunting period of
-    every variable would be several MB per run). ``static_p2p`` caches the static
-    transmission error's peak-to-peak by torque for a caller that runs several speeds of
-    one realisation (it does not depend on the speed): it is read and filled. The stage's
-    jobs run one operating point each and pass none.
+    every variable would be several MB per run).
 
     Returns
     -------
@@ -254,13 +256,10 @@ def variant_dynamics_job(mesh_ds: xr.Dataset, separation: PairSeparation | None,
     where = (f"variant {variant} dynamics {mesh_ds.attrs.get('surface', '')} seed "
              f"{mesh_ds.attrs.get('seed', '')} operating point {name}")
     pair_force, limit = _pair_law(mesh_ds, dynamics["contact_model"])
-    cache = {} if static_p2p is None else static_p2p
     result, metrics, lines = hunting_operating_point(
         pair_force, mesh_ds["force"].values, gear_geometry(GearPair.from_section(gear)),
         gear=gear, dynamics=dynamics, deviations=deviations, torque=torque, speed_rpm=speed,
-        separation=separation, contact_law_limit=limit, where=where,
-        static_p2p=cache.get(torque))
-    cache[torque] = lines.static_transmission_error_p2p
+        separation=separation, contact_law_limit=limit, where=where)
     ds = _run_dataset(
         result, metrics, mesh_ds, gear=gear, dynamics=dynamics, operating_point=operating_point,
         name=name, where=where, kind="variant_dynamics",

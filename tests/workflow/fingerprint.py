@@ -102,6 +102,11 @@ def _rounding_scales(entry: dict, other: dict) -> dict[str, float]:
             for var, numbers in entry.items() if "sum_squares" in numbers}
 
 
+def _keys(numbers: dict) -> set[str]:
+    """The compared entries of a variable's fingerprint (its units only pick the scale)."""
+    return set(numbers) - {"units"}
+
+
 def differences(got: dict, expected: dict, rtol: float = 1e-12) -> list[str]:
     """Where two fingerprints differ beyond ``rtol`` (module docstring: relative to the larger
     magnitude, or to the rounding of the elements where that is larger)."""
@@ -113,11 +118,10 @@ def differences(got: dict, expected: dict, rtol: float = 1e-12) -> list[str]:
         scales = _rounding_scales(got[name], expected[name])
         for var in sorted(set(got[name]) | set(expected[name])):
             a, b = got[name].get(var), expected[name].get(var)
-            keys = lambda numbers: set(numbers) - {"units"}  # noqa: E731
-            if a is None or b is None or keys(a) != keys(b):
+            if a is None or b is None or _keys(a) != _keys(b):
                 problems.append(f"{name} {var}: present in one only or of another kind")
                 continue
-            for key in sorted(keys(a)):
+            for key in sorted(_keys(a)):
                 x, y = a[key], b[key]
                 if isinstance(x, float):
                     root_n = math.sqrt(math.prod(a["shape"]))

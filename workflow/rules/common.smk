@@ -7,6 +7,7 @@ from roughgear import slices
 from roughgear.config import (
     is_measured,
     map_variants,
+    realisations,
     specimen_names,
     surface_names,
     surface_parameters,
@@ -176,7 +177,7 @@ OPERATING_POINTS = list(CFG["operating_points"])
 
 def dynamics_realisations():
     """The (surface, seed) pairs of the paper's dynamics, in the order of a job's files."""
-    return [(name, seed) for name in GRADES for seed in surface_seeds(CFG, name)]
+    return realisations(CFG)
 
 
 def dynamics_targets():
@@ -189,11 +190,7 @@ def dynamics_targets():
 
 def variant_pairs(variant):
     """The (surface, seed) pairs variant `variant` runs, in the order of a job's files."""
-    return [
-        (name, seed)
-        for name in variant_surfaces(CFG, variant)
-        for seed in variant_seeds(CFG, variant, name)
-    ]
+    return realisations(CFG, variant)
 
 
 def variant_targets(variant):

@@ -12,8 +12,7 @@ with script_logging(snakemake.log[0]) as log:
     beyond = {}
     for mesh, path in zip(snakemake.input.mesh, snakemake.output, strict=True):
         tables = read_netcdf(mesh, required=("pair_force",))
-        check_realisation(tables, mesh, path)
-        realisation = f"{tables.attrs.get('surface', '')} seed {tables.attrs.get('seed', '')}"
+        realisation = check_realisation(tables, mesh, path)
         dataset = dynamics_job(tables, gear=params["gear"], dynamics=params["dynamics"],
                                operating_point=params["operating_point"], name=name)
         write_netcdf(dataset, path)

@@ -17,13 +17,12 @@ with script_logging(snakemake.log[0]) as log:
     for mesh, deviation_file, path in zip(snakemake.input.mesh, deviation_files, snakemake.output,
                                           strict=True):
         tables = read_netcdf(mesh, required=("pair_force",))
-        check_realisation(tables, mesh, path)
+        realisation = check_realisation(tables, mesh, path)
         deviations = (None if deviation_file is None
                       else read_netcdf(deviation_file, required=("separation",)))
         if deviations is not None:
             check_realisation(deviations, deviation_file, path)
         separation = None if deviations is None else separation_from_dataset(deviations)
-        realisation = f"{tables.attrs.get('surface', '')} seed {tables.attrs.get('seed', '')}"
         dataset = variant_dynamics_job(tables, separation, gear=params["gear"], dynamics=params["dynamics"],
                                        deviations=params["deviations"],
                                        operating_point=params["operating_point"], name=name,
