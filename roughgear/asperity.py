@@ -238,6 +238,20 @@ def basin_roots(parent: NDArray[np.integer]) -> NDArray[np.integer]:
     return root
 
 
+def _descending(values: NDArray[np.float64]) -> NDArray[np.intp]:
+    """Order of ``values``, highest first, equal values in their given order.
+
+    That is the stable sort of ``-values``. When no two values are equal every sort gives
+    it, so numpy's fastest (SIMD) sort is taken and the stable one only if it finds a tie:
+    0.09 against 0.47 ms for the 10^4 peaks of a 512^2 surface.
+    """
+    order = np.argsort(-values)
+    ordered = values[order]
+    if np.any(ordered[1:] == ordered[:-1]):
+        order = np.argsort(-values, kind="stable")
+    return order
+
+
 #: Grid nodes above which ``engine="auto"`` compiles even without numba loaded (the numpy
 #: path then spends more than numba's 0.3 s import: about 1.4 x 1000^2 nodes).
 COMPILED_FROM_NODES = 1_500_000
@@ -279,27 +293,35 @@ def build_catalogue(height: NDArray[np.float64], spacing_x: float,
         raise ValueError(f"height holds {np.count_nonzero(~np.isfinite(z))} NaN or Inf value(s)")
     compiled = use_compiled(engine, z.size, COMPILED_FROM_NODES)
     spacing_y = spacing_x if spacing_y is None else spacing_y
-    z = z - total / z.size
+    mean = total / z.size
     ny, nx = z.shape
-    flat = z.ravel()
     if compiled:
         from roughgear import _catalogue_compiled as kernel
 
-        parent, peak = kernel.ascent(z, _NEIGHBOUR_ROWS, _NEIGHBOUR_COLS)
-        peak_flat = np.flatnonzero(peak)
+        # the kernels subtract the mean where they read a height: no centred copy
+        z = np.ascontiguousarray(z)
+        flat = z.ravel()
+        index_type = np.int32 if flat.size < np.iinfo(np.int32).max else np.int64
+        parent = np.empty(flat.size, dtype=index_type)
+        n_peaks = kernel.ascent(z, mean, _NEIGHBOUR_ROWS, _NEIGHBOUR_COLS, parent)
+        peak_flat = kernel.peak_nodes(parent, n_peaks)
+        peak_height = flat[peak_flat] - mean
     else:
+        z = z - mean
+        flat = z.ravel()
         best, direction = _steepest_neighbour(z)
         peak_flat = np.flatnonzero(_interior_peaks(z, best))
-    # highest first; equal heights keep grid order (stable sort)
-    peak_flat = peak_flat[np.argsort(-flat[peak_flat], kind="stable")]
-    label_type = np.int64 if compiled or peak_flat.size >= np.iinfo(np.int16).max else np.int16
-    asperity_of_root = np.full(flat.size, -1, dtype=label_type)
-    asperity_of_root[peak_flat] = np.arange(peak_flat.size)
+        peak_height = flat[peak_flat]
+    order = _descending(peak_height)
+    peak_flat, peak_height = peak_flat[order], peak_height[order]
     if compiled:
-        label, count = kernel.labels(kernel.roots(parent), asperity_of_root, peak_flat.size)
-        node_height = kernel.grouped_heights(label, count, flat)
-        basin_size, n_unlabelled = count[1:], int(count[0])
+        parent[peak_flat] = kernel.PEAK - np.arange(peak_flat.size)  # rank k: -2 - k
+        count = kernel.basin_labels(parent, peak_flat.size)
+        node_height, basin_size, n_unlabelled = kernel.grouped_heights(parent, count, flat, mean)
     else:
+        label_type = np.int16 if peak_flat.size < np.iinfo(np.int16).max else np.int64
+        asperity_of_root = np.full(flat.size, -1, dtype=label_type)
+        asperity_of_root[peak_flat] = np.arange(peak_flat.size)
         label = asperity_of_root[basin_roots(_parent_from(z, best, direction))]
         # group the nodes by asperity (a stable sort of small integers is a radix sort), the
         # unlabelled nodes (-1) first; within a basin the nodes keep their grid order
@@ -310,15 +332,34 @@ def build_catalogue(height: NDArray[np.float64], spacing_x: float,
     basin_start = np.concatenate(([0], np.cumsum(basin_size)[:-1])).astype(np.int64)
     row, col = np.divmod(peak_flat, nx)
     return AsperityCatalogue(
-        row=row, col=col, x=col * spacing_x, y=row * spacing_y, height=flat[peak_flat],
+        row=row, col=col, x=col * spacing_x, y=row * spacing_y, height=peak_height,
         basin_start=basin_start, basin_size=basin_size, node_height=node_height,
         spacing_x=float(spacing_x), spacing_y=float(spacing_y),
         n_unlabelled=n_unlabelled, grid_shape=(ny, nx),
     )
 
 
-def truncated_counts(catalogue: AsperityCatalogue,
-                     levels: NDArray[np.float64]) -> NDArray[np.int64]:
+#: Levels up to which ``engine="auto"`` counts with the compiled kernel, whose cost grows
+#: with nodes x levels (numpy's search: nodes x log2(levels)).
+COMPILED_COUNTS_MAX_LEVELS = 16
+
+
+def _truncated_prefix(catalogue: AsperityCatalogue, sorted_levels: NDArray[np.float64]) -> int:
+    """Number of leading asperities that can have a node above some level.
+
+    Only nodes above the lowest level count anywhere, and no node of a basin is higher than
+    its peak: only the asperities up to the last peak above the lowest level have any (a
+    short prefix, since peaks are sorted highest first; the test holds in any order).
+    ``sorted_levels`` ascending, NaN last, as ``np.sort`` puts them.
+    """
+    if sorted_levels.size == 0:
+        return 0
+    truncated = np.flatnonzero(catalogue.height > sorted_levels[0])
+    return int(truncated[-1]) + 1 if truncated.size else 0
+
+
+def truncated_counts(catalogue: AsperityCatalogue, levels: NDArray[np.float64], *,
+                     engine: Engine = "auto") -> NDArray[np.int64]:
     """Truncated node counts M_ri of every asperity at every flat height (Eq. 6 input).
 
     Parameters
@@ -327,6 +368,11 @@ def truncated_counts(catalogue: AsperityCatalogue,
         From :func:`build_catalogue`.
     levels : ndarray, shape (n_levels,)
         Flat heights d above the mean plane in m, in any order.
+    engine : {"auto", "numpy", "compiled"}
+        As in :func:`build_catalogue`: ``compiled`` counts in one loop of
+        :mod:`roughgear._catalogue_compiled` (the same counts); ``auto`` takes it when numba
+        is loaded or the catalogue has more than :data:`COMPILED_FROM_NODES` nodes, and
+        there are at most :data:`COMPILED_COUNTS_MAX_LEVELS` levels.
 
     Returns
     -------
@@ -337,7 +383,9 @@ def truncated_counts(catalogue: AsperityCatalogue,
     -----
     One pass over the nodes: each node is binned by how many (ascending) levels lie below
     it, the per-asperity histogram is accumulated with ``bincount`` and summed along the
-    levels. Cost O(N_nodes + n_asperities n_levels).
+    levels. Only the basins of asperities whose peak is above the lowest level are read
+    (about 10 % of the nodes of a 512^2 surface at the catalogue's levels).
+    Cost O(N_nodes + n_asperities n_levels) at most.
     """
     levels = np.asarray(levels, dtype=np.float64)
     ascending = np.argsort(levels, kind="stable")
@@ -346,16 +394,27 @@ def truncated_counts(catalogue: AsperityCatalogue,
     counts = np.zeros((catalogue.n_asperities, n_levels), dtype=np.int64)
     if n_levels == 0 or catalogue.n_asperities == 0:
         return counts
-    # only nodes above the lowest level count anywhere
-    above = np.flatnonzero(catalogue.node_height > sorted_levels[0])
-    label = np.repeat(np.arange(catalogue.n_asperities), catalogue.basin_size)[above]
+    n_truncated = _truncated_prefix(catalogue, sorted_levels)
+    if n_truncated == 0:
+        return counts
+    sizes = catalogue.basin_size[:n_truncated]
+    heights = catalogue.node_height[: int(sizes.sum())]
+    # the kernel compares each basin with each level: for many levels the search is cheaper
+    if use_compiled(engine, catalogue.node_height.size, COMPILED_FROM_NODES) and (
+            engine == "compiled" or n_levels <= COMPILED_COUNTS_MAX_LEVELS):
+        from roughgear import _catalogue_compiled as kernel
+
+        counts[:n_truncated, ascending] = kernel.truncated_counts(heights, sizes, catalogue.height, sorted_levels,
+                                                                  n_truncated)
+        return counts
+    above = np.flatnonzero(heights > sorted_levels[0])
+    label = np.repeat(np.arange(n_truncated), sizes)[above]
     # number of levels strictly below each node height: the node counts at those levels
-    below = np.searchsorted(sorted_levels, catalogue.node_height[above], side="left")
-    hist = np.bincount(label * (n_levels + 1) + below,
-                       minlength=catalogue.n_asperities * (n_levels + 1))
-    hist = hist.reshape(catalogue.n_asperities, n_levels + 1)
+    below = np.searchsorted(sorted_levels, heights[above], side="left")
+    hist = np.bincount(label * (n_levels + 1) + below, minlength=n_truncated * (n_levels + 1))
+    hist = hist.reshape(n_truncated, n_levels + 1)
     # a node with `below` = b is above sorted levels 0..b-1: reverse cumulative sum
-    counts[:, ascending] = np.cumsum(hist[:, ::-1], axis=1)[:, ::-1][:, 1:]
+    counts[:n_truncated, ascending] = np.cumsum(hist[:, ::-1], axis=1)[:, ::-1][:, 1:]
     return counts
 
 
@@ -443,7 +502,7 @@ class AsperityScales:
 
 def asperity_scales(catalogue: AsperityCatalogue, flat_heights: NDArray[np.float64],
                     profile_dimension: float, gamma: float = 1.5,
-                    eq5_factor: int = 1) -> AsperityScales:
+                    eq5_factor: int = 1, *, engine: Engine = "auto") -> AsperityScales:
     """l_i, D_i, G_i, n_i of every asperity for flats at ``flat_heights`` (Eqs. 5-6).
 
     Parameters
@@ -458,23 +517,31 @@ def asperity_scales(catalogue: AsperityCatalogue, flat_heights: NDArray[np.float
         Frequency density parameter for n_i.
     eq5_factor : {1, 2}
         See :func:`base_diameter`.
+    engine : {"auto", "numpy", "compiled"}
+        Of :func:`truncated_counts`.
 
     Returns
     -------
     AsperityScales
     """
     levels = np.asarray(flat_heights, dtype=np.float64)
-    counts = truncated_counts(catalogue, levels)
-    r_t = truncated_radius(counts, catalogue.spacing_x, catalogue.spacing_y)
+    counts = truncated_counts(catalogue, levels, engine=engine)
+    # only asperities up to the last one some flat truncates have a count (the highest
+    # ones: about a quarter of them at the catalogue's levels); the rest are r_t = 0
+    rows = _truncated_prefix(catalogue, np.sort(levels))
+    r_t = np.zeros(counts.shape)
+    r_t[:rows] = truncated_radius(counts[:rows], catalogue.spacing_x, catalogue.spacing_y)
     # Eq. 5 only where the flat truncates the asperity (usually a small fraction)
-    hit = np.nonzero(counts > 0)
+    hit = np.nonzero(counts[:rows] > 0)
     peak = catalogue.height[hit[0]]
     l_hit = base_diameter(r_t[hit], peak, levels[hit[1]], eq5_factor)
     l_i, g_i, n_i = (np.full(counts.shape, np.nan) for _ in range(3))
     l_i[hit] = l_hit
     g_i[hit] = asperity_fractal_roughness(peak, l_hit, profile_dimension)
     n_i[hit] = frequency_index(l_hit, gamma)
+    area = np.zeros(counts.shape)
+    area[:rows] = counts[:rows] * catalogue.spacing_x * catalogue.spacing_y
     return AsperityScales(
-        node_count=counts, truncated_area=counts * catalogue.spacing_x * catalogue.spacing_y,
+        node_count=counts, truncated_area=area,
         truncated_radius=r_t, base_diameter=l_i, fractal_roughness=g_i, frequency_index=n_i,
     )

@@ -5,6 +5,7 @@ import pytest
 
 from roughgear.asperity import (
     asperity_fractal_roughness,
+    asperity_scales,
     base_diameter,
     build_catalogue,
     frequency_index,
@@ -12,6 +13,7 @@ from roughgear.asperity import (
     truncated_counts,
     truncated_radius,
 )
+from roughgear.asperity import _NEIGHBOUR_COLS, _NEIGHBOUR_ROWS
 from roughgear.surface import surface_height
 from roughgear.surface import SurfaceSpec
 
@@ -159,7 +161,7 @@ def test_base_diameter_is_nan_where_the_flat_does_not_truncate():
 
 @pytest.mark.parametrize("surface", ["fractal", "fractal-odd", "plateaus", "flat", "integers"])
 def test_compiled_and_numpy_catalogues_are_identical(surface):
-    """The numba kernels (ascent, roots, counting sort) give the numpy path's catalogue,
+    """The numba kernels (ascent, pointer-jumping sweeps, counting sort) give the numpy path's catalogue,
     field for field and bit for bit, also where ties and plateaus decide."""
     rng = np.random.default_rng(3)
     spec = SurfaceSpec(2.45, 5e-10, 6.4e-4, 160)
@@ -177,3 +179,148 @@ def test_compiled_and_numpy_catalogues_are_identical(surface):
         np.testing.assert_array_equal(got, expected, err_msg=field)
     with pytest.raises(ValueError, match="engine must be"):
         build_catalogue(z, 1e-6, engine="gpu")
+
+
+@pytest.mark.parametrize("engine", ["numpy", "compiled"])
+def test_ties_between_neighbours_go_to_the_first_in_neighbour_order(engine):
+    """The centre of a 5 x 5 grid climbs to the first of its highest neighbours in
+    ``_NEIGHBOURS`` order, for every set of tied neighbours that starts at each position
+    (the compiled ascent writes the order out; this checks it against the numpy path's)."""
+    from roughgear import _catalogue_compiled
+    from roughgear.asperity import _NEIGHBOURS, steepest_ascent_parent
+
+    assert _catalogue_compiled.NEIGHBOURS == _NEIGHBOURS
+    for first, (dr, dc) in enumerate(_NEIGHBOURS):
+        z = np.zeros((5, 5))
+        for later_r, later_c in _NEIGHBOURS[first:]:
+            z[2 + later_r, 2 + later_c] = 1.0  # the tied maxima
+        z[0, :] = z[-1, :] = z[:, 0] = z[:, -1] = -1.0
+        if engine == "numpy":
+            parent = steepest_ascent_parent(z)
+        else:
+            parent = np.empty(z.size, dtype=np.int32)
+            _catalogue_compiled.ascent(z, 0.0, _NEIGHBOUR_ROWS, _NEIGHBOUR_COLS, parent)
+        assert parent[2 * 5 + 2] == (2 + dr) * 5 + 2 + dc, (first, engine)
+
+
+def _walked_codes(parent):
+    """Root code of every node by a plain walk (the reference for the sweeps)."""
+    out = parent.copy()
+    for i in range(parent.size):
+        node = i
+        while parent[node] >= 0:
+            node = parent[node]
+        out[i] = parent[node]
+    return out
+
+
+@pytest.mark.parametrize("dtype", [np.int32, np.int64])
+@pytest.mark.parametrize("layout", ["random", "zigzag"])
+def test_sweeps_settle_every_node_on_its_roots_code(dtype, layout):
+    """Pointer jumping in alternate sweeps and over the list of unsettled nodes (both list
+    directions) gives every node its root's code, for forests whose paths run both ways."""
+    from roughgear._catalogue_compiled import basin_labels, settle
+
+    rng = np.random.default_rng(11)
+    n = 4001
+    if layout == "random":
+        # a random forest: each node points to one ranked higher, in random grid positions
+        rank = rng.permutation(n)
+        by_rank = np.argsort(rank)
+        parent = np.empty(n, dtype=dtype)
+        for r, node in enumerate(by_rank):
+            parent[node] = by_rank[rng.integers(r + 1, min(r + 4, n))] if r < n - 1 else -2
+        roots = rng.choice(n, 40, replace=False)
+        parent[roots] = -2 - np.arange(40)
+    else:
+        # one path 0 -> n-1 -> 1 -> n-2 -> ... : every step reverses the direction
+        order = np.empty(n, dtype=np.int64)
+        order[0::2] = np.arange((n + 1) // 2)
+        order[1::2] = n - 1 - np.arange(n // 2)
+        parent = np.empty(n, dtype=dtype)
+        parent[order[:-1]] = order[1:]
+        parent[order[-1]] = -2
+    expected = _walked_codes(parent)
+    settled = parent.copy()
+    sweeps = settle(settled)
+    np.testing.assert_array_equal(settled, expected)
+    if layout == "random":
+        assert sweeps >= 4  # two full sweeps, then the list read in both directions
+    n_asperities = int(-2 - expected.min()) + 1
+    count = basin_labels(parent.copy(), n_asperities)
+    label = -2 - expected
+    m = n // 4  # quarters [0, m), [m, 2m), [2m, 3m), [3m, n)
+    for q, part in enumerate(np.split(label, [m, 2 * m, 3 * m])):
+        np.testing.assert_array_equal(count[q], np.bincount(part + 1, minlength=n_asperities + 1))
+
+
+def test_compiled_kernels_give_the_same_catalogue_with_int64_indices():
+    """build_catalogue takes int64 indices only beyond 2^31 nodes: the kernels run here on
+    int64 arrays of a small grid and must give what they give on int32."""
+    from roughgear import _catalogue_compiled as kernel
+    from roughgear.asperity import _descending
+
+    spec = SurfaceSpec(2.45, 5e-10, 6.4e-4, 128)
+    z = np.ascontiguousarray(surface_height(spec, 7, 3)[:101, :117])
+    mean = z.sum() / z.size
+    results = []
+    for dtype in (np.int32, np.int64):
+        parent = np.empty(z.size, dtype=dtype)
+        n_peaks = kernel.ascent(z, mean, _NEIGHBOUR_ROWS, _NEIGHBOUR_COLS, parent)
+        peaks = kernel.peak_nodes(parent, n_peaks)
+        peaks = peaks[_descending(z.ravel()[peaks] - mean)]
+        parent[peaks] = kernel.PEAK - np.arange(peaks.size)
+        count = kernel.basin_labels(parent, peaks.size)
+        results.append((peaks, parent.astype(np.int64)) + kernel.grouped_heights(parent, count, z.ravel(), mean))
+    for got, expected in zip(results[1], results[0]):
+        np.testing.assert_array_equal(got, expected)
+    catalogue = build_catalogue(z, 1e-6, engine="compiled")
+    np.testing.assert_array_equal(results[1][2], catalogue.node_height)
+
+
+def test_descending_order_is_the_stable_sort_of_the_negated_heights():
+    from roughgear.asperity import _descending
+
+    rng = np.random.default_rng(5)
+    ties = np.round(rng.normal(size=500), 1)
+    signed_zeros = rng.choice([0.0, -0.0, 1.0], 1000)
+    for values in (rng.normal(size=500), ties, signed_zeros, np.zeros(7)):
+        np.testing.assert_array_equal(_descending(values), np.argsort(-values, kind="stable"))
+    for values in (ties, signed_zeros):  # where the fast sort alone would order ties otherwise
+        assert not np.array_equal(np.argsort(-values), np.argsort(-values, kind="stable"))
+
+
+@pytest.mark.parametrize("levels", [
+    "catalogue", "ascending", "repeated", "all above", "below zero", "with nan", "none"])
+def test_compiled_and_numpy_truncated_counts_are_identical(levels):
+    spec = SurfaceSpec(2.45, 5e-10, 6.4e-4, 160)
+    cat = build_catalogue(surface_height(spec, 7, 1), spec.spacing)
+    top = cat.height[0]
+    flats = {"catalogue": np.array([0.9, 0.75, 0.5, 0.25]) * top,
+             "ascending": np.linspace(-0.5, 1.0, 23) * top,
+             "repeated": np.array([0.3, 0.3, 0.6, 0.3]) * top,
+             "all above": np.array([1.0, 1.5]) * top,
+             "below zero": np.array([-0.2, -3.0]) * top,
+             "with nan": np.array([0.5, np.nan, 0.2]) * top,
+             "none": np.array([])}[levels]
+    numpy_counts = truncated_counts(cat, flats, engine="numpy")
+    np.testing.assert_array_equal(truncated_counts(cat, flats, engine="compiled"), numpy_counts)
+    label = cat.node_label
+    for k, level in enumerate(flats):  # and both are the plain count
+        expected = np.bincount(label[cat.node_height > level], minlength=cat.n_asperities)
+        np.testing.assert_array_equal(numpy_counts[:, k], expected)
+
+
+def test_asperity_scales_do_not_depend_on_a_nan_level_beside_them():
+    """A NaN flat height truncates nothing; the other levels' scales are those they have
+    without it (and the compiled counts are the numpy ones)."""
+    spec = SurfaceSpec(2.45, 5e-10, 6.4e-4, 128)
+    cat = build_catalogue(surface_height(spec, 7, 4), spec.spacing)
+    levels = np.array([0.5, 0.8]) * cat.height[0]
+    alone = asperity_scales(cat, levels, 1.45, engine="numpy")
+    for engine in ("numpy", "compiled"):
+        with_nan = asperity_scales(cat, np.array([levels[0], np.nan, levels[1]]), 1.45, engine=engine)
+        for field in alone.__dataclass_fields__:
+            np.testing.assert_array_equal(getattr(with_nan, field)[:, [0, 2]], getattr(alone, field), err_msg=field)
+        assert np.all(with_nan.node_count[:, 1] == 0) and np.all(np.isnan(with_nan.base_diameter[:, 1]))
+    assert alone.truncated_area.sum() > 0
