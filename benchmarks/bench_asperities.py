@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _timing import best_time, report  # noqa: E402
+from _timing import keep_pages, minor_faults, release_pages, report  # noqa: E402
 
 from roughgear.asperity import asperity_scales, build_catalogue  # noqa: E402
 from roughgear.surface import surface_height  # noqa: E402
@@ -80,7 +80,8 @@ def literal_algorithm1(z: np.ndarray, dx: float):
 
 def vectorised_catalogue(z: np.ndarray, dx: float, engine: str = "compiled"):
     cat = build_catalogue(z, dx, engine=engine)
-    scales = asperity_scales(cat, np.asarray(LEVELS) * cat.height[0], PROFILE_DIMENSION, GAMMA)
+    scales = asperity_scales(cat, np.asarray(LEVELS) * cat.height[0], PROFILE_DIMENSION, GAMMA,
+                             engine=engine)
     return cat, scales
 
 
@@ -99,20 +100,43 @@ def check_agreement(z: np.ndarray, dx: float) -> tuple[float, float]:
     return loop_time, path
 
 
+def timed(z: np.ndarray, dx: float, engine: str, fresh: bool) -> tuple[float, float]:
+    """Best of 20 calls and the median minor page faults per call; with ``fresh`` the heap's
+    free pages are returned to the system before each call (``_timing.release_pages``)."""
+    times, faults = [], []
+    for _ in range(20):
+        if fresh:
+            release_pages()
+        before = minor_faults()
+        start = time.perf_counter()
+        vectorised_catalogue(z, dx, engine)
+        times.append(time.perf_counter() - start)
+        faults.append(minor_faults() - before)
+    return min(times), float(np.median(faults))
+
+
 def main() -> None:
     n, crop = 512, 128
     spec = SurfaceSpec(2.5068, 8.2493e-10, 6.4e-4, n)
     z = surface_height(spec, 20240615, 0)
     loop_time, path = check_agreement(z[:crop, :crop], spec.spacing)
-    fast = best_time(lambda: vectorised_catalogue(z, spec.spacing), repeat=20)
-    vectorised = best_time(lambda: vectorised_catalogue(z, spec.spacing, "numpy"), repeat=20)
     baseline = loop_time * (n / crop) ** 2
+    kept = keep_pages()
+    fast, kept_faults = timed(z, spec.spacing, "compiled", fresh=False)
+    fresh, fresh_faults = timed(z, spec.spacing, "compiled", fresh=True)
+    vectorised, _ = timed(z, spec.spacing, "numpy", fresh=False)
     cat, _ = vectorised_catalogue(z, spec.spacing)
+    memory = (f"memory kept between calls, {kept_faults:.0f} page faults per call" if kept else
+              "glibc's allocator not found: memory as the C library keeps it")
     report(f"asperity catalogue {n}^2, 4 levels, compiled", fast, baseline,
            f"({cat.n_asperities} asperities; loop timed on {crop}^2: {loop_time:.2f} s x "
-           f"{(n / crop) ** 2:.0f}; mean ascent {path:.1f} steps)")
+           f"{(n / crop) ** 2:.0f}; mean ascent {path:.1f} steps; {memory})")
+    if kept:
+        report(f"asperity catalogue {n}^2, 4 levels, fresh pages", fresh, baseline,
+               f"(compiled, every call faulting in the memory it writes, as a job's one call does: "
+               f"{fresh_faults:.0f} page faults per call)")
     report(f"asperity catalogue {n}^2, 4 levels, numpy", vectorised, baseline,
-           "(the path a stage job of this size takes without numba loaded)")
+           "(the path a stage job of this size takes without numba loaded; memory kept)")
 
 
 if __name__ == "__main__":
