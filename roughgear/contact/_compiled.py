@@ -6,7 +6,13 @@ the same order (no fast-math, no fused multiply-adds), the same libm ``sqrt``, `
 ``pow``, and each level's sums taken over the asperities in catalogue order as
 ``numpy.bincount`` takes them, so both paths give the same bits
 (``tests/contact/test_proposed.py``). What it saves is the temporaries: the numpy path
-materialises about twenty arrays of the contacts' size, this kernel none.
+materialises about twenty arrays of the contacts' size, this kernel six of the levels' size.
+An asperity's contacts go through four loops over its levels (the truncated radii, the
+``acos`` calls, the divisions and square roots, the regimes and sums): a call to libm
+clobbers every vector register, so with the calls in a loop of their own the compiler
+keeps the arithmetic of the third loop in SIMD registers, 8.95 -> 6.9 ms for the
+benchmark's 469,776 contacts (IEEE division and ``sqrt`` round each lane as the scalar
+instruction does: the same bits).
 
 One host caveat: on a CPU with AVX-512 numpy evaluates ``arccos`` and ``power`` by Intel's
 SVML, which is not correctly rounded, while this kernel calls the C library; there the two
@@ -104,6 +110,12 @@ def sweep(heights, basin_start, basin_size, node_height, flats, spacing_x, spaci
     guess = np.empty(bins + 1, dtype=np.int64)
     for b in range(bins + 1):
         guess[b] = _count_at_least(flats, lowest + (b + 0.5) / scale if scale > 0.0 else top, 0, n)
+    r_t_of = np.empty(n)
+    angle = np.empty(n)
+    w_of = np.empty(n)
+    radius_of = np.empty(n)
+    delta_c_of = np.empty(n)
+    root_of = np.empty(n)
     one = np.uintp(1)
     n_u = np.uintp(n)
     bins_u = np.uintp(bins)
@@ -130,18 +142,33 @@ def sweep(heights, basin_start, basin_size, node_height, flats, spacing_x, spaci
             while k < n_u and flats[k] >= h:
                 k += one
             hist[k] += 1
+        # the contacts of this asperity in four passes over its levels, so that the libm
+        # acos calls (which clobber every vector register) sit in a loop of their own and
+        # the divisions and square roots, the same operations in the same order, run in
+        # SIMD registers (IEEE division and sqrt: the same bits as one at a time)
         m_ri = 0
-        pi_squared_a = pi_squared * a
         for level in range(first, n):
             k = np.uintp(level)
             m_ri += hist[k]
-            r_t = radius_of_count[np.uintp(m_ri)]  # Eq. 6
+            r_t_of[k] = radius_of_count[np.uintp(m_ri)]  # Eq. 6
+        for level in range(first, n):
+            k = np.uintp(level)
+            angle[k] = math.acos(flats[k] / a)
+        pi_squared_a = pi_squared * a
+        for level in range(first, n):
+            k = np.uintp(level)
             d = flats[k]
-            l_i = eq5_pi * r_t / math.acos(d / a)  # Eq. 5
+            l_i = eq5_pi * r_t_of[k] / angle[k]  # Eq. 5
             l_sq = l_i * l_i
             radius = l_sq / pi_squared_a
             delta_c = yield_squared * l_sq / a  # Eq. 7
-            w = (a - d) / delta_c
+            w_of[k] = (a - d) / delta_c
+            radius_of[k] = radius
+            delta_c_of[k] = delta_c
+            root_of[k] = math.sqrt(radius * delta_c)
+        for level in range(first, n):
+            k = np.uintp(level)
+            w = w_of[k]
             if not w > 0.0:
                 continue  # no contact (an interference lost to rounding): adds zeros
             if w <= limits[0]:
@@ -152,7 +179,9 @@ def sweep(heights, basin_start, basin_size, node_height, flats, spacing_x, spaci
                 code = np.uintp(_EP2)
             else:
                 code = np.uintp(_PLASTIC)
-            root = math.sqrt(radius * delta_c)
+            radius = radius_of[k]
+            delta_c = delta_c_of[k]
+            root = root_of[k]
             area[k] += math.pi * radius * delta_c * _power(w, area_coef[code], area_exp[code])
             load[k] += four_thirds_modulus * root * delta_c * _power(w, load_coef[code], load_exp[code])
             stiffness[k] += effective_modulus * root * _power(w, stiff_coef[code], stiff_exp[code])
