@@ -70,6 +70,16 @@ def _edge_parent(z, mean, r, c, dr, dc):
     return OTHER_ROOT
 
 
+@numba.njit(cache=True, inline="always")
+def _higher(flat, index, mean, best, step):
+    """(height, index) of the neighbour at ``index`` if strictly higher than ``best``, else
+    (``best``, ``step``): one select of :func:`ascent`'s scan (ties keep the earlier)."""
+    v = flat[index] - mean
+    if v > best:
+        return v, index
+    return best, step
+
+
 @numba.njit(cache=True)
 def ascent(z, mean, dr, dc, parent):
     """Steepest-ascent parent (flat index) of every node, or the code of a root.
@@ -113,27 +123,13 @@ def ascent(z, mean, dr, dc, parent):
             cc = np.uintp(c)
             best = flat[up + cc - one] - mean
             step = up + cc - one
-            v = flat[up + cc] - mean
-            if v > best:
-                best, step = v, up + cc
-            v = flat[up + cc + one] - mean
-            if v > best:
-                best, step = v, up + cc + one
-            v = flat[mid + cc - one] - mean
-            if v > best:
-                best, step = v, mid + cc - one
-            v = flat[mid + cc + one] - mean
-            if v > best:
-                best, step = v, mid + cc + one
-            v = flat[down + cc - one] - mean
-            if v > best:
-                best, step = v, down + cc - one
-            v = flat[down + cc] - mean
-            if v > best:
-                best, step = v, down + cc
-            v = flat[down + cc + one] - mean
-            if v > best:
-                best, step = v, down + cc + one
+            best, step = _higher(flat, up + cc, mean, best, step)
+            best, step = _higher(flat, up + cc + one, mean, best, step)
+            best, step = _higher(flat, mid + cc - one, mean, best, step)
+            best, step = _higher(flat, mid + cc + one, mean, best, step)
+            best, step = _higher(flat, down + cc - one, mean, best, step)
+            best, step = _higher(flat, down + cc, mean, best, step)
+            best, step = _higher(flat, down + cc + one, mean, best, step)
             node = mid + cc
             h = flat[node] - mean
             # both int64 (numba unifies uintp with int64 to float64)
