@@ -251,7 +251,7 @@ def basin_labels(code, n_asperities):
 
 
 @numba.njit(cache=True)
-def grouped_heights(code, count, height, mean):
+def grouped_heights(code, count, height, mean, out):
     """Heights ``height - mean`` of the labelled nodes grouped by asperity, each basin in grid
     order (a stable counting sort, as ``argsort(label, kind="stable")`` orders them).
 
@@ -266,10 +266,12 @@ def grouped_heights(code, count, height, mean):
         The grid's heights, flat.
     mean : float
         Subtracted from each height.
+    out : ndarray of float64, shape (labelled nodes,)
+        Output, the node heights grouped (allocated by the caller: numpy advises huge pages
+        for a block of 4 MiB or more, which saves most of its page faults).
 
     Returns
     -------
-    node_height : ndarray of float64
     basin_size : ndarray of int64, shape (n_asperities,)
     n_unlabelled : int
     """
@@ -284,7 +286,6 @@ def grouped_heights(code, count, height, mean):
             count[q, k] = total
             total += nodes
         size[k - 1] = total - start
-    out = np.empty(total, dtype=np.float64)
     n = code.shape[0]
     m, tail = _quarters(n)
     for j in range(m):
@@ -299,7 +300,7 @@ def grouped_heights(code, count, height, mean):
         if k > 0:
             out[count[3, k]] = height[i] - mean
             count[3, k] += 1
-    return out, size, n_unlabelled
+    return size, n_unlabelled
 
 
 @numba.njit(cache=True)

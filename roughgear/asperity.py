@@ -317,7 +317,8 @@ def build_catalogue(height: NDArray[np.float64], spacing_x: float,
     if compiled:
         parent[peak_flat] = kernel.PEAK - np.arange(peak_flat.size)  # rank k: -2 - k
         count = kernel.basin_labels(parent, peak_flat.size)
-        node_height, basin_size, n_unlabelled = kernel.grouped_heights(parent, count, flat, mean)
+        node_height = np.empty(flat.size - int(count[:, 0].sum()))
+        basin_size, n_unlabelled = kernel.grouped_heights(parent, count, flat, mean, node_height)
     else:
         label_type = np.int16 if peak_flat.size < np.iinfo(np.int16).max else np.int64
         asperity_of_root = np.full(flat.size, -1, dtype=label_type)
