@@ -57,7 +57,7 @@ def keep_pages() -> bool:
 
 def release_pages() -> bool:
     """Return every free page of the heap to the system (glibc's ``malloc_trim``), so that
-    the next call faults in all the memory it writes, as the one call of a stage job does;
+    the next call faults in all the memory it writes, as a single call in a new process does;
     False off glibc."""
     libc = _libc()
     if libc is None:

@@ -133,7 +133,7 @@ def main() -> None:
            f"{(n / crop) ** 2:.0f}; mean ascent {path:.1f} steps; {memory})")
     if kept:
         report(f"asperity catalogue {n}^2, 4 levels, fresh pages", fresh, baseline,
-               f"(compiled, every call faulting in the memory it writes, as a job's one call does: "
+               f"(compiled, every call faulting in the memory it writes, as a single call in a new process does: "
                f"{fresh_faults:.0f} page faults per call)")
     report(f"asperity catalogue {n}^2, 4 levels, numpy", vectorised, baseline,
            "(the path a stage job of this size takes without numba loaded; memory kept)")

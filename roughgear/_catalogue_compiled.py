@@ -189,7 +189,7 @@ def settle(code):
     n = code.shape[0]
     for j in range(n):
         _jump(code, np.uintp(j))
-    unsettled = np.empty(n, dtype=np.int64)
+    unsettled = np.empty_like(code)
     left = 0
     for j in range(n - 1, -1, -1):
         unsettled[left] = j
@@ -276,6 +276,8 @@ def grouped_heights(code, count, height, mean, out):
     n_unlabelled : int
     """
     n_asperities = count.shape[1] - 1
+    if out.shape[0] != code.shape[0] - (count[0, 0] + count[1, 0] + count[2, 0] + count[3, 0]):
+        raise ValueError("out must hold one height per labelled node")
     size = np.empty(n_asperities, dtype=np.int64)
     n_unlabelled = count[0, 0] + count[1, 0] + count[2, 0] + count[3, 0]
     total = 0

@@ -298,8 +298,10 @@ def build_catalogue(height: NDArray[np.float64], spacing_x: float,
     if compiled:
         from roughgear import _catalogue_compiled as kernel
 
-        # the kernels subtract the mean where they read a height: no centred copy
-        z = np.ascontiguousarray(z)
+        # the kernels subtract the mean where they read a height: no centred copy; a
+        # writeable C array, one numba signature (a read-only array read from netCDF would
+        # compile and cache a second specialisation)
+        z = np.require(z, requirements=("C", "W"))
         flat = z.ravel()
         index_type = np.int32 if flat.size < np.iinfo(np.int32).max else np.int64
         parent = np.empty(flat.size, dtype=index_type)
@@ -385,7 +387,7 @@ def truncated_counts(catalogue: AsperityCatalogue, levels: NDArray[np.float64], 
     One pass over the nodes: each node is binned by how many (ascending) levels lie below
     it, the per-asperity histogram is accumulated with ``bincount`` and summed along the
     levels. Only the basins of asperities whose peak is above the lowest level are read
-    (about 10 % of the nodes of a 512^2 surface at the catalogue's levels).
+    (31 % of the nodes of the benchmark's 512^2 surface at the catalogue's four levels).
     Cost O(N_nodes + n_asperities n_levels) at most.
     """
     levels = np.asarray(levels, dtype=np.float64)

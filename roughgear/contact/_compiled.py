@@ -1,16 +1,17 @@
 """Compiled kernel of the proposed contact sweep (paper Eqs. 5-8 and 10), numba.
 
 :func:`sweep` is :func:`roughgear.contact.proposed.proposed_curve`'s numpy path written as
-one loop over the asperities and their contacts: the same floating-point operations in
+loops over the asperities and their contacts: the same floating-point operations in
 the same order (no fast-math, no fused multiply-adds), the same libm ``sqrt``, ``acos`` and
 ``pow``, and each level's sums taken over the asperities in catalogue order as
 ``numpy.bincount`` takes them, so both paths give the same bits
 (``tests/contact/test_proposed.py``). What it saves is the temporaries: the numpy path
-materialises about twenty arrays of the contacts' size, this kernel six of the levels' size.
+materialises about twenty arrays of the contacts' size, this kernel none (only arrays of the
+levels' size and a table of the largest basin's node counts).
 An asperity's contacts go through four loops over its levels (the truncated radii, the
 ``acos`` calls, the divisions and square roots, the regimes and sums): a call to libm
 clobbers every vector register, so with the calls in a loop of their own the compiler
-keeps the arithmetic of the third loop in SIMD registers, 8.95 -> 6.9 ms for the
+keeps the arithmetic of the third loop in SIMD registers, 8.95 -> 7.05-7.17 ms for the
 benchmark's 469,776 contacts (IEEE division and ``sqrt`` round each lane as the scalar
 instruction does: the same bits).
 
