@@ -11,7 +11,7 @@ levels' size and a table of the largest basin's node counts).
 An asperity's contacts go through four loops over its levels (the truncated radii, the
 ``acos`` calls, the divisions and square roots, the regimes and sums): a call to libm
 clobbers every vector register, so with the calls in a loop of their own the compiler
-keeps the arithmetic of the third loop in SIMD registers, 8.95 -> 7.05-7.17 ms for the
+keeps the arithmetic of the third loop in SIMD registers, 8.95 -> 6.8-7.2 ms for the
 benchmark's 469,776 contacts (IEEE division and ``sqrt`` round each lane as the scalar
 instruction does: the same bits).
 
