@@ -273,13 +273,11 @@ def grouped_heights(code, count, height, mean, out):
     Returns
     -------
     basin_size : ndarray of int64, shape (n_asperities,)
-    n_unlabelled : int
     """
     n_asperities = count.shape[1] - 1
     if out.shape[0] != code.shape[0] - (count[0, 0] + count[1, 0] + count[2, 0] + count[3, 0]):
         raise ValueError("out must hold one height per labelled node")
     size = np.empty(n_asperities, dtype=np.int64)
-    n_unlabelled = count[0, 0] + count[1, 0] + count[2, 0] + count[3, 0]
     total = 0
     for k in range(1, n_asperities + 1):
         start = total
@@ -302,7 +300,7 @@ def grouped_heights(code, count, height, mean, out):
         if k > 0:
             out[count[3, k]] = height[i] - mean
             count[3, k] += 1
-    return size, n_unlabelled
+    return size
 
 
 @numba.njit(cache=True)

@@ -319,8 +319,9 @@ def build_catalogue(height: NDArray[np.float64], spacing_x: float,
     if compiled:
         parent[peak_flat] = kernel.PEAK - np.arange(peak_flat.size)  # rank k: -2 - k
         count = kernel.basin_labels(parent, peak_flat.size)
-        node_height = np.empty(flat.size - int(count[:, 0].sum()))
-        basin_size, n_unlabelled = kernel.grouped_heights(parent, count, flat, mean, node_height)
+        n_unlabelled = int(count[:, 0].sum())
+        node_height = np.empty(flat.size - n_unlabelled)
+        basin_size = kernel.grouped_heights(parent, count, flat, mean, node_height)
     else:
         label_type = np.int16 if peak_flat.size < np.iinfo(np.int16).max else np.int64
         asperity_of_root = np.full(flat.size, -1, dtype=label_type)
@@ -390,16 +391,22 @@ def truncated_counts(catalogue: AsperityCatalogue, levels: NDArray[np.float64], 
     (31 % of the nodes of the benchmark's 512^2 surface at the catalogue's four levels).
     Cost O(N_nodes + n_asperities n_levels) at most.
     """
-    levels = np.asarray(levels, dtype=np.float64)
+    return _truncated_counts(catalogue, np.asarray(levels, dtype=np.float64), engine)[0]
+
+
+def _truncated_counts(catalogue: AsperityCatalogue, levels: NDArray[np.float64],
+                      engine: Engine) -> tuple[NDArray[np.int64], int]:
+    """:func:`truncated_counts` and the number of leading asperities that can have a count
+    (:func:`_truncated_prefix`; every later row is zero)."""
     ascending = np.argsort(levels, kind="stable")
     sorted_levels = levels[ascending]
     n_levels = levels.size
     counts = np.zeros((catalogue.n_asperities, n_levels), dtype=np.int64)
     if n_levels == 0 or catalogue.n_asperities == 0:
-        return counts
+        return counts, 0
     n_truncated = _truncated_prefix(catalogue, sorted_levels)
     if n_truncated == 0:
-        return counts
+        return counts, 0
     sizes = catalogue.basin_size[:n_truncated]
     heights = catalogue.node_height[: int(sizes.sum())]
     # the kernel compares each basin with each level: for many levels the search is cheaper
@@ -409,7 +416,7 @@ def truncated_counts(catalogue: AsperityCatalogue, levels: NDArray[np.float64], 
 
         counts[:n_truncated, ascending] = kernel.truncated_counts(heights, sizes, catalogue.height, sorted_levels,
                                                                   n_truncated)
-        return counts
+        return counts, n_truncated
     above = np.flatnonzero(heights > sorted_levels[0])
     label = np.repeat(np.arange(n_truncated), sizes)[above]
     # number of levels strictly below each node height: the node counts at those levels
@@ -418,7 +425,7 @@ def truncated_counts(catalogue: AsperityCatalogue, levels: NDArray[np.float64], 
     hist = hist.reshape(n_truncated, n_levels + 1)
     # a node with `below` = b is above sorted levels 0..b-1: reverse cumulative sum
     counts[:n_truncated, ascending] = np.cumsum(hist[:, ::-1], axis=1)[:, ::-1][:, 1:]
-    return counts
+    return counts, n_truncated
 
 
 def truncated_radius(node_count: NDArray, spacing_x: float, spacing_y: float) -> NDArray:
@@ -528,10 +535,9 @@ def asperity_scales(catalogue: AsperityCatalogue, flat_heights: NDArray[np.float
     AsperityScales
     """
     levels = np.asarray(flat_heights, dtype=np.float64)
-    counts = truncated_counts(catalogue, levels, engine=engine)
     # only asperities up to the last one some flat truncates have a count (the highest
     # ones: about a quarter of them at the catalogue's levels); the rest are r_t = 0
-    rows = _truncated_prefix(catalogue, np.sort(levels))
+    counts, rows = _truncated_counts(catalogue, levels, engine)
     r_t = np.zeros(counts.shape)
     r_t[:rows] = truncated_radius(counts[:rows], catalogue.spacing_x, catalogue.spacing_y)
     # Eq. 5 only where the flat truncates the asperity (usually a small fraction)

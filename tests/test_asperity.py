@@ -273,7 +273,7 @@ def test_compiled_kernels_give_the_same_catalogue_with_int64_indices():
         count = kernel.basin_labels(parent, peaks.size)
         heights = np.empty(z.size - int(count[:, 0].sum()))
         sizes = kernel.grouped_heights(parent, count, z.ravel(), mean, heights)
-        results.append((peaks, parent.astype(np.int64), heights) + sizes)
+        results.append((peaks, parent.astype(np.int64), heights, sizes))
     for got, expected in zip(results[1], results[0]):
         np.testing.assert_array_equal(got, expected)
     catalogue = build_catalogue(z, 1e-6, engine="compiled")
