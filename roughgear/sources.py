@@ -22,6 +22,7 @@ from __future__ import annotations
 import ast
 import functools
 import hashlib
+import json
 import os
 from collections.abc import Iterable
 from pathlib import Path
@@ -181,6 +182,11 @@ def code_stamp(script: str | Path, root: str | Path, directory: str | Path) -> s
     same content reruns nothing (the text is unchanged), and so does a finished run copied
     with its stamps into a fresh checkout of the same commit.
 
+    The text is kept in ``directory/index.json`` with the state (path, modification time,
+    size) of every package file and of the script: while that state holds, a Snakefile parse
+    reads the text there instead of walking the imports of some forty scripts again (0.6 s
+    of every ``snakemake`` call on this project's 2-core machine).
+
     Parameters
     ----------
     script : str or Path
@@ -199,10 +205,12 @@ def code_stamp(script: str | Path, root: str | Path, directory: str | Path) -> s
     # the script itself first (Snakemake's own trigger for it, by its modification time, is
     # switched off in the workflow profiles: the stamp covers it by content)
     own = Path(script).resolve().relative_to(root.resolve()).as_posix()
-    sources = [own, *script_sources(script, root)]
-    stats = {name: (root / name).stat() for name in sources}
-    text = "".join(f"{_file_digest(str(root / name), st.st_mtime_ns, st.st_size)}  {name}\n"
-                   for name, st in stats.items())
+    text = _known_text(own, root, Path(directory))
+    if text is None:
+        sources = [own, *script_sources(script, root)]
+        text = "".join(f"{_file_digest(str(root / name), st.st_mtime_ns, st.st_size)}  {name}\n"
+                       for name, st in ((name, (root / name).stat()) for name in sources))
+        _remember_text(own, text, root, Path(directory))
     path = Path(directory) / f"{Path(script).stem}.txt"
     try:
         if path.read_text(encoding="utf-8") == text:
@@ -212,7 +220,58 @@ def code_stamp(script: str | Path, root: str | Path, directory: str | Path) -> s
     path.parent.mkdir(parents=True, exist_ok=True)
     temporary = path.with_name(f"{path.name}.{os.getpid()}.tmp")
     temporary.write_text(text, encoding="utf-8")
-    newest = max((st.st_mtime_ns for st in stats.values()), default=0)
+    newest = max(((root / line.split("  ", 1)[1]).stat().st_mtime_ns for line in text.splitlines()), default=0)
     os.utime(temporary, ns=(newest, newest))
     os.replace(temporary, path)  # atomic: a parallel parse sees the old stamp or the new one
     return str(path)
+
+
+#: The stamps' index beside them: each script's stamp text under the state of the package's
+#: files it was computed for (:func:`_tree_state`).
+INDEX = "index.json"
+
+
+def _tree_state(root: Path, own: str) -> str:
+    """A digest of the path, modification time and size of every ``.py`` file of the package
+    and of the script ``own``: equal exactly when no source was edited, added, removed or
+    touched since (the closure's AST walk and the digests are then what they were)."""
+    digest = hashlib.sha256()
+    for directory, subdirectories, names in os.walk(root / PACKAGE):
+        subdirectories[:] = sorted(name for name in subdirectories if name != "__pycache__")
+        for name in sorted(names):
+            if name.endswith(".py"):
+                path = os.path.join(directory, name)
+                st = os.stat(path)
+                digest.update(f"{os.path.relpath(path, root)}\0{st.st_mtime_ns}\0{st.st_size}\n".encode())
+    st = (root / own).stat()
+    digest.update(f"{own}\0{st.st_mtime_ns}\0{st.st_size}".encode())
+    return digest.hexdigest()
+
+
+def _read_index(directory: Path) -> dict[str, dict[str, str]]:
+    try:
+        index = json.loads((directory / INDEX).read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return {}
+    return index if isinstance(index, dict) else {}
+
+
+def _known_text(own: str, root: Path, directory: Path) -> str | None:
+    """The stamp text of ``own`` from the index, if the sources are in the state it was
+    computed for; else None (then :func:`code_stamp` walks the imports again)."""
+    entry = _read_index(directory).get(own)
+    if isinstance(entry, dict) and entry.get("state") == _tree_state(root, own):
+        text = entry.get("text")
+        return text if isinstance(text, str) else None
+    return None
+
+
+def _remember_text(own: str, text: str, root: Path, directory: Path) -> None:
+    """Put ``own``'s stamp text into the index (atomic: a parallel parse reads the old index
+    or the new one; the last writer wins, and a lost entry is computed again next time)."""
+    index = _read_index(directory)
+    index[own] = {"state": _tree_state(root, own), "text": text}
+    directory.mkdir(parents=True, exist_ok=True)
+    temporary = directory / f"{INDEX}.{os.getpid()}.tmp"
+    temporary.write_text(json.dumps(index, sort_keys=True), encoding="utf-8")
+    os.replace(temporary, directory / INDEX)

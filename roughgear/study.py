@@ -117,7 +117,9 @@ class Study:
     scopes: dict[str, dict[str, Any]]
     overlay_sizes: dict[str, int] = field(default_factory=dict)
     variations: dict[str, dict[str, Any]] = field(default_factory=dict)
-    _homes: dict[tuple[str, str, str, int], str] = field(default_factory=dict, repr=False, compare=False)
+    #: answers of :meth:`home`, :meth:`stage_signature` and :meth:`realisations`, which the
+    #: workflow asks for every job (a study's configs are not changed once resolved)
+    _memo: dict[tuple[Any, ...], Any] = field(default_factory=dict, init=False, repr=False, compare=False)
 
     @property
     def names(self) -> list[str]:
@@ -177,8 +179,11 @@ class Study:
 
     def realisations(self, model: str, *, specimens: bool = False) -> list[tuple[str, int]]:
         """The (surface, seed) pairs ``model`` runs, in config order (a dynamics job's order)."""
-        names = self.surfaces(model) + (self.specimens(model) if specimens else [])
-        return [(name, seed) for name in names for seed in self.seeds(model, name)]
+        key = ("realisations", model, bool(specimens))
+        if key not in self._memo:
+            names = self.surfaces(model) + (self.specimens(model) if specimens else [])
+            self._memo[key] = tuple((name, seed) for name in names for seed in self.seeds(model, name))
+        return list(self._memo[key])
 
     # -- sharing -----------------------------------------------------------------------
     def stage_signature(self, stage: str, model: str, surface: str) -> str:
@@ -187,6 +192,9 @@ class Study:
         Two models with the same signature compute the same file, so the later one reads the
         earlier one's (:meth:`home`).
         """
+        key = ("signature", stage, model, surface)
+        if key in self._memo:
+            return self._memo[key]
         from roughgear import slices
 
         cfg = self.models[model]
@@ -199,7 +207,8 @@ class Study:
                     parts.append(slices.rule_slice("two_flank", cfg, surface=surface))
             elif step != "mesh" or surface in cfg["surfaces"]:
                 parts.append(slices.rule_slice(step, cfg, surface=surface))
-        return _canonical(parts)
+        self._memo[key] = _canonical(parts)
+        return self._memo[key]
 
     def home(self, stage: str, model: str, surface: str, seed: int) -> str:
         """The model whose file of ``stage`` serves (``model``, ``surface``, ``seed``).
@@ -207,8 +216,8 @@ class Study:
         The first model of :attr:`precedence` that runs the realisation and has the same
         :meth:`stage_signature` (``model`` itself at the latest).
         """
-        key = (stage, model, surface, int(seed))
-        if key not in self._homes:
+        key = ("home", stage, model, surface, int(seed))
+        if key not in self._memo:
             wanted = self.stage_signature(stage, model, surface)
             found = model
             order = self.search_order
@@ -217,8 +226,8 @@ class Study:
                 if runs and self.stage_signature(stage, other, surface) == wanted:
                     found = other
                     break
-            self._homes[key] = found
-        return self._homes[key]
+            self._memo[key] = found
+        return self._memo[key]
 
     def aggregate_home(self, stage: str, model: str, surface: str) -> str:
         """The model whose per-surface gather of ``stage`` (a seed ensemble) serves ``model``:

@@ -804,3 +804,28 @@ def test_a_damaged_data_check_cache_is_ignored_and_rewritten(tmp_path, content):
     assert cache.result(data, "check", lambda: calls.append(1) or 7) == 7
     assert DataCheckCache(cache_dir).result(data, "check", lambda: calls.append(1) or 8) == 7
     assert calls == [1]
+
+
+def test_validation_leaves_the_shared_schema_as_read():
+    """validate_config reads the one parsed schema of the process (schema.shared_schema)
+    without a copy: filling the defaults of a study, its models and a user's own keys must
+    not change it (a changed schema would validate every later config differently)."""
+    from roughgear.config.schema import shared_schema
+    from roughgear.config.entrance import load_study
+
+    def scribble(value):  # a caller changing every list and mapping of its own config
+        if isinstance(value, dict):
+            for item in list(value.values()):
+                scribble(item)
+            value["scribbled"] = True
+        elif isinstance(value, list):
+            for item in value:
+                scribble(item)
+            value.append("scribbled")
+
+    before = copy.deepcopy(shared_schema())
+    for path in (ROOT / "config" / "config.yaml", ROOT / "config" / "test" / "config.yaml"):
+        study = load_study(path)
+        for config in (study.config, *study.models.values()):
+            scribble(config)
+    assert shared_schema() == before

@@ -112,3 +112,43 @@ def test_a_code_stamp_changes_exactly_when_a_source_does(tmp_path):
     code_stamp(script, tmp_path, stamps)
     assert path.read_text().splitlines()[2] != lines[2] and path.stat().st_mtime_ns == 3 * 10**18
     assert not list(stamps.glob("*.tmp"))
+
+
+def test_the_stamps_index_serves_a_parse_only_while_no_package_file_changed(tmp_path, monkeypatch):
+    """code_stamp keeps each script's text in index.json under the state of the package's
+    files: a second parse reads it without walking the imports; an edited import, a new
+    module that an existing import now names, and a touched file each walk them again."""
+    import os
+
+    from roughgear import sources
+
+    package = tmp_path / "roughgear"
+    package.mkdir()
+    (package / "__init__.py").write_text("")
+    (package / "a.py").write_text("x = 1\n")
+    script = tmp_path / "job.py"
+    script.write_text("from roughgear import b\nimport roughgear.a\n")
+    stamps = tmp_path / "stamps"
+    walks = []
+    real = sources.script_sources
+    monkeypatch.setattr(sources, "script_sources", lambda *args: walks.append(args) or real(*args))
+
+    def listed():
+        path = Path(sources.code_stamp(script, tmp_path, stamps))
+        return [line.split("  ")[1] for line in path.read_text().splitlines()]
+
+    assert listed() == ["job.py", "roughgear/__init__.py", "roughgear/a.py"] and len(walks) == 1
+    assert listed() == ["job.py", "roughgear/__init__.py", "roughgear/a.py"] and len(walks) == 1  # the index
+    # `from roughgear import b` names a module once roughgear/b.py exists
+    (package / "b.py").write_text("y = 1\n")
+    assert listed() == ["job.py", "roughgear/__init__.py", "roughgear/a.py", "roughgear/b.py"]
+    assert len(walks) == 2
+    # a.py now imports c.py, same size, same modification time as before but for the edit
+    (package / "c.py").write_text("")
+    (package / "a.py").write_text("import roughgear.c\n")
+    assert listed()[-1] == "roughgear/c.py" and len(walks) == 3
+    stat = (package / "a.py").stat()
+    os.utime(package / "a.py", ns=(stat.st_atime_ns, stat.st_mtime_ns + 1))
+    listed()
+    assert len(walks) == 4  # touched: walked again (its text is the same)
+    assert not list(stamps.glob("*.tmp")) and (stamps / sources.INDEX).is_file()

@@ -31,7 +31,7 @@ from roughgear import io as rio
 from roughgear.config.cache import ConfigCache, ValidatedConfig
 from roughgear.config.feasibility import check_cross_keys
 from roughgear.config.resolve import fill_gear_blanks
-from roughgear.config.schema import check_schema, load_schema, merge_overrides, read_config_file
+from roughgear.config.schema import check_schema, merge_overrides, read_config_file, shared_schema
 from roughgear.study import Study, resolve_study
 from roughgear.vibration import check_measured_vibration
 
@@ -65,7 +65,7 @@ def validate_config(config: Mapping[str, Any], schema: Mapping[str, Any] | None 
     DataError
         For a measured surface's file that cannot be used.
     """
-    schema = load_schema() if schema is None else schema
+    schema = shared_schema() if schema is None else schema
     checked = ValidatedConfig(fill_gear_blanks(check_schema(config, schema)), cache)
     check_cross_keys(checked)
     return checked
@@ -117,7 +117,7 @@ def load_study(path: str | Path, schema: Mapping[str, Any] | None = None) -> Stu
     The study and its models share one :class:`~roughgear.config.cache.ConfigCache`.
     """
     raw = read_config_file(path)
-    schema = load_schema() if schema is None else schema
+    schema = shared_schema() if schema is None else schema
     cache = ConfigCache()
     return _study(raw, validate_config(raw, schema, cache=cache),
                   lambda merged: validate_config(merged, schema, cache=cache),

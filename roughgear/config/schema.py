@@ -43,7 +43,8 @@ and :func:`roughgear.config.load_config` take the schema as optional, and withou
 cache each such call would parse the schema again (about 11 ms with libyaml against
 about 4 ms for the whole validation of ``config/test``; the tests validate about a
 thousand configs). It is a :class:`SchemaCache` object, never rebound, and holds only what
-a fresh read of the file gives (:func:`load_schema` hands out copies). The workflow
+a fresh read of the file gives (:func:`load_schema` hands out copies; :func:`shared_schema`
+the parse itself, to code that only reads it, as :func:`check_schema` does). The workflow
 entrance does not use it: it reads the schema into its own
 :class:`roughgear.config.cache.ConfigCache`.
 """
@@ -75,6 +76,7 @@ __all__ = [
     "SchemaCache",
     "check_schema",
     "load_schema",
+    "shared_schema",
     "merge_overrides",
     "read_config_file",
 ]
@@ -237,6 +239,14 @@ _PROCESS_SCHEMAS = SchemaCache()
 def load_schema(path: str | Path = DEFAULT_SCHEMA) -> dict[str, Any]:
     """Read the JSON schema (YAML) from ``path`` (a fresh copy; parsed once per file state)."""
     return copy.deepcopy(_PROCESS_SCHEMAS.get(path))
+
+
+def shared_schema(path: str | Path = DEFAULT_SCHEMA) -> dict[str, Any]:
+    """The parsed schema at ``path`` itself, shared by every caller: for code that only
+    reads it (:func:`check_schema` copies every default it fills in). A copy of it costs
+    about twice the schema pass of a small config (``load_schema``), and a study validates
+    each of its models' configs (tests/test_config.py checks the schema is left unchanged)."""
+    return _PROCESS_SCHEMAS.get(path)
 
 
 def _key_path(parts: Iterator[Any] | list[Any]) -> str:
@@ -440,7 +450,7 @@ def check_schema(config: Mapping[str, Any], schema: Mapping[str, Any]) -> dict[s
     user_surface_defaults = data.get("surface_defaults", {})
     data = _coerce_numbers(_fill_defaults(data, schema, schema), schema, schema)
     data["surface_defaults"] = {
-        **schema["properties"]["surface_defaults"]["default"], **user_surface_defaults
+        **copy.deepcopy(schema["properties"]["surface_defaults"]["default"]), **user_surface_defaults
     }
     bounds = data["sensitivity"]["bounds"]
     for key in ("torque", "speed_rpm", "fractal_dimension", "fractal_roughness"):
