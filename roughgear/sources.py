@@ -27,7 +27,7 @@ import os
 from collections.abc import Iterable
 from pathlib import Path
 
-__all__ = ["code_stamp", "imported_modules", "module_closure", "module_file", "script_sources"]
+__all__ = ["CodeStamps", "code_stamp", "imported_modules", "module_closure", "module_file", "script_sources"]
 
 PACKAGE = "roughgear"
 
@@ -201,77 +201,99 @@ def code_stamp(script: str | Path, root: str | Path, directory: str | Path) -> s
     str
         The stamp's path, as ``directory`` gives it.
     """
-    root = Path(root)
-    # the script itself first (Snakemake's own trigger for it, by its modification time, is
-    # switched off in the workflow profiles: the stamp covers it by content)
-    own = Path(script).resolve().relative_to(root.resolve()).as_posix()
-    text = _known_text(own, root, Path(directory))
-    if text is None:
-        sources = [own, *script_sources(script, root)]
-        text = "".join(f"{_file_digest(str(root / name), st.st_mtime_ns, st.st_size)}  {name}\n"
-                       for name, st in ((name, (root / name).stat()) for name in sources))
-        _remember_text(own, text, root, Path(directory))
-    path = Path(directory) / f"{Path(script).stem}.txt"
-    try:
-        if path.read_text(encoding="utf-8") == text:
-            return str(path)
-    except FileNotFoundError:
-        pass
-    path.parent.mkdir(parents=True, exist_ok=True)
-    temporary = path.with_name(f"{path.name}.{os.getpid()}.tmp")
-    temporary.write_text(text, encoding="utf-8")
-    newest = max(((root / line.split("  ", 1)[1]).stat().st_mtime_ns for line in text.splitlines()), default=0)
-    os.utime(temporary, ns=(newest, newest))
-    os.replace(temporary, path)  # atomic: a parallel parse sees the old stamp or the new one
-    return str(path)
+    return CodeStamps(root, directory).stamp(script)
 
 
 #: The stamps' index beside them: each script's stamp text under the state of the package's
-#: files it was computed for (:func:`_tree_state`).
+#: files it was computed for (:meth:`CodeStamps.stamp`).
 INDEX = "index.json"
 
 
-def _tree_state(root: Path, own: str) -> str:
-    """A digest of the path, modification time and size of every ``.py`` file of the package
-    and of the script ``own``: equal exactly when no source was edited, added, removed or
-    touched since (the closure's AST walk and the digests are then what they were)."""
-    digest = hashlib.sha256()
-    for directory, subdirectories, names in os.walk(root / PACKAGE):
-        subdirectories[:] = sorted(name for name in subdirectories if name != "__pycache__")
-        for name in sorted(names):
-            if name.endswith(".py"):
-                path = os.path.join(directory, name)
-                st = os.stat(path)
-                digest.update(f"{os.path.relpath(path, root)}\0{st.st_mtime_ns}\0{st.st_size}\n".encode())
-    st = (root / own).stat()
-    digest.update(f"{own}\0{st.st_mtime_ns}\0{st.st_size}".encode())
-    return digest.hexdigest()
+class CodeStamps:
+    """The code stamps of one Snakefile parse (:func:`code_stamp` for each script).
 
+    The state of the package's files (path, modification time and size of every ``.py``
+    file) is read once, when the first stamp asks for it, and the index once: a parse
+    asks for some forty scripts' stamps while no file changes. Make a new object to see
+    files changed since.
 
-def _read_index(directory: Path) -> dict[str, dict[str, str]]:
-    try:
-        index = json.loads((directory / INDEX).read_text(encoding="utf-8"))
-    except (OSError, ValueError):
-        return {}
-    return index if isinstance(index, dict) else {}
+    Parameters
+    ----------
+    root : str or Path
+        The project root (the directory holding ``roughgear/``).
+    directory : str or Path
+        Where the stamps live (the workflow's ``.snakemake/roughgear/code``).
+    """
 
+    def __init__(self, root: str | Path, directory: str | Path) -> None:
+        self.root = Path(root)
+        self.directory = Path(directory)
+        self._package: str | None = None
+        self._index: dict[str, dict[str, str]] | None = None
 
-def _known_text(own: str, root: Path, directory: Path) -> str | None:
-    """The stamp text of ``own`` from the index, if the sources are in the state it was
-    computed for; else None (then :func:`code_stamp` walks the imports again)."""
-    entry = _read_index(directory).get(own)
-    if isinstance(entry, dict) and entry.get("state") == _tree_state(root, own):
-        text = entry.get("text")
-        return text if isinstance(text, str) else None
-    return None
+    def stamp(self, script: str | Path) -> str:
+        """The stamp of ``script`` (:func:`code_stamp`), written if its text changed."""
+        root = self.root
+        # the script itself first (Snakemake's own trigger for it, by its modification time, is
+        # switched off in the workflow profiles: the stamp covers it by content)
+        own = Path(script).resolve().relative_to(root.resolve()).as_posix()
+        state = self._state(own)
+        entry = self._read_index().get(own)
+        if isinstance(entry, dict) and entry.get("state") == state and isinstance(entry.get("text"), str):
+            text = entry["text"]
+        else:
+            sources = [own, *script_sources(script, root)]
+            text = "".join(f"{_file_digest(str(root / name), st.st_mtime_ns, st.st_size)}  {name}\n"
+                           for name, st in ((name, (root / name).stat()) for name in sources))
+            self._remember(own, state, text)
+        path = self.directory / f"{Path(script).stem}.txt"
+        try:
+            if path.read_text(encoding="utf-8") == text:
+                return str(path)
+        except FileNotFoundError:
+            pass
+        path.parent.mkdir(parents=True, exist_ok=True)
+        temporary = path.with_name(f"{path.name}.{os.getpid()}.tmp")
+        temporary.write_text(text, encoding="utf-8")
+        newest = max(((root / line.split("  ", 1)[1]).stat().st_mtime_ns for line in text.splitlines()),
+                     default=0)
+        os.utime(temporary, ns=(newest, newest))
+        os.replace(temporary, path)  # atomic: a parallel parse sees the old stamp or the new one
+        return str(path)
 
+    def _state(self, own: str) -> str:
+        """A digest of the package's files' state (read once) and the script's: equal exactly
+        when no source was edited, added, removed or touched since (the closure's AST walk
+        and the digests are then what they were)."""
+        if self._package is None:
+            digest = hashlib.sha256()
+            for directory, subdirectories, names in os.walk(self.root / PACKAGE):
+                subdirectories[:] = sorted(name for name in subdirectories if name != "__pycache__")
+                for name in sorted(names):
+                    if name.endswith(".py"):
+                        path = os.path.join(directory, name)
+                        st = os.stat(path)
+                        digest.update(f"{os.path.relpath(path, self.root)}\0{st.st_mtime_ns}\0{st.st_size}\n"
+                                      .encode())
+            self._package = digest.hexdigest()
+        st = (self.root / own).stat()
+        return hashlib.sha256(f"{self._package}\0{own}\0{st.st_mtime_ns}\0{st.st_size}".encode()).hexdigest()
 
-def _remember_text(own: str, text: str, root: Path, directory: Path) -> None:
-    """Put ``own``'s stamp text into the index (atomic: a parallel parse reads the old index
-    or the new one; the last writer wins, and a lost entry is computed again next time)."""
-    index = _read_index(directory)
-    index[own] = {"state": _tree_state(root, own), "text": text}
-    directory.mkdir(parents=True, exist_ok=True)
-    temporary = directory / f"{INDEX}.{os.getpid()}.tmp"
-    temporary.write_text(json.dumps(index, sort_keys=True), encoding="utf-8")
-    os.replace(temporary, directory / INDEX)
+    def _read_index(self) -> dict[str, dict[str, str]]:
+        if self._index is None:
+            try:
+                index = json.loads((self.directory / INDEX).read_text(encoding="utf-8"))
+            except (OSError, ValueError):
+                index = {}
+            self._index = index if isinstance(index, dict) else {}
+        return self._index
+
+    def _remember(self, own: str, state: str, text: str) -> None:
+        """Put ``own``'s stamp text into the index (atomic: a parallel parse reads the old
+        index or the new one; the last writer wins, and a lost entry is computed again)."""
+        index = self._read_index()
+        index[own] = {"state": state, "text": text}
+        self.directory.mkdir(parents=True, exist_ok=True)
+        temporary = self.directory / f"{INDEX}.{os.getpid()}.tmp"
+        temporary.write_text(json.dumps(index, sort_keys=True), encoding="utf-8")
+        os.replace(temporary, self.directory / INDEX)

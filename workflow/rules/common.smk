@@ -14,7 +14,7 @@ from roughgear.resources import (
     plan_estimate,
 )
 from roughgear.sensitivity import batch_count
-from roughgear.sources import code_stamp
+from roughgear.sources import CodeStamps
 from roughgear.integrity import verify_tree
 from roughgear.points import contact_reach, reach_warnings
 from roughgear.targets import check_targets, command_line_targets, plans_jobs
@@ -22,6 +22,8 @@ from roughgear.targets import check_targets, command_line_targets, plans_jobs
 DEFAULT_CONFIGFILE = Path(workflow.basedir) / "config/config.yaml"
 # the code stamps of the scripts (roughgear.sources.code_stamp), beside Snakemake's own records
 CODE_STAMPS = Path(".snakemake") / "roughgear" / "code"
+# one per parse: the package's file state is read once for every rule's stamp
+CODE = CodeStamps(workflow.basedir, CODE_STAMPS)
 
 try:
     STUDY = workflow_study(
@@ -148,10 +150,10 @@ def bench_of(kind, **fields):
 
 def script_code(script):
     """Input: the code stamp of `workflow/scripts/<script>.py`, one file listing the roughgear
-    sources it imports, transitively, with their checksums (roughgear.sources.code_stamp:
+    sources it imports, transitively, with their checksums (roughgear.sources.CodeStamps:
     rewritten when one changes, so an edited module reruns exactly its rules)."""
     path = Path(workflow.basedir) / "workflow" / "scripts" / f"{script}.py"
-    return code_stamp(path, workflow.basedir, CODE_STAMPS)
+    return CODE.stamp(path)
 
 
 def model_config(wc):
