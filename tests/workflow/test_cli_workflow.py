@@ -14,6 +14,8 @@ import pytest
 from roughgear import cli, results
 from roughgear.config import load_study
 
+from .conftest import TEST_CONFIG
+
 pytestmark = pytest.mark.workflow
 
 #: answer field -> the dynamics table's column
@@ -30,11 +32,16 @@ _COLUMNS = {
 }
 
 
+@pytest.mark.session_run
 @pytest.mark.parametrize("model, grade, point", [("complete_face", 7, "op2"), ("paper", 5, "op1")])
-def test_point_equals_the_workflow_s_dynamics_record(completed_run, model, grade, point):
-    study = load_study(completed_run / "study.yaml")
+def test_point_equals_the_workflow_s_dynamics_record(request, model, grade, point):
+    # the answer first, from the study the session run copied (its study.yaml), while the
+    # run may still be going
+    study = load_study(TEST_CONFIG)
     op = study.model_config(model)["operating_points"][point]
     answer = cli.point_answer(study, model, torque=op["torque"], speed_rpm=op["speed_rpm"], grade=grade)
+    completed_run = request.getfixturevalue("completed_run")
+    assert (completed_run / "study.yaml").read_bytes() == TEST_CONFIG.read_bytes()
     row = results.read("dynamics", completed_run / "results" / "test" / "roughgear.sqlite", model=model,
                        surface=f"grade{grade}", seed=0, operating_point=point)
     assert len(row) == 1
