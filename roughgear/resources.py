@@ -37,9 +37,14 @@ __all__ = ["BASE_MB", "BYTES_PER_SAMPLE", "BYTES_PER_TABLE_POINT", "SECONDS_PER_
 #: numbers when the Snakefile is parsed, before anything runs.
 ANNOUNCE_JOBS = 3000
 ANNOUNCE_CPU_SECONDS = 3600.0
-#: Gather, summary and figure jobs of a study besides the per-surface and per-part ones.
-_FIXED_JOBS = 40
-_FIXED_SECONDS = 10.0
+#: Seconds of a gather or summary job and of a figure job (:func:`plan_estimate`): the test
+#: profile's 62 such jobs took 2.5 s on average on the project's 2-core machine (figures
+#: 2.7-3.7 s, summaries 1.2-1.8 s; the database 3.3 s), most of it start-up.
+_GATHER_SECONDS = 2.0
+_FIGURE_SECONDS = 3.5
+#: The study's own gathers and figures (no model wildcard): Table 2, the database, Figs. 14
+#: and 16-17, the grade effect and the dynamic factor with their figures.
+_STUDY_GATHERS, _STUDY_FIGURES = 4, 4
 
 BASE_MB = 500
 BYTES_PER_SAMPLE = 450.0
@@ -201,14 +206,46 @@ def job_resources(rule: str, study: Any, **wildcards: str) -> dict[str, int]:
     raise KeyError(f"no resource model for rule {rule!r}")
 
 
+def _model_gathers(study: Any, model: str) -> tuple[int, int]:
+    """The gather/summary jobs and the figure jobs ``model`` runs besides its per-realisation,
+    per-point and per-part jobs (the workflow's rules; a stage another model serves is no
+    job of this one): (gathers, figures)."""
+    surfaces = study.surfaces(model)
+    contact = [name for name in surfaces + study.specimens(model)
+               if study.aggregate_home("contact", model, name) == model]
+    mesh = [name for name in surfaces if study.aggregate_home("mesh", model, name) == model]
+    gathers = len(contact) + len(mesh) + 2  # contact summaries, quasi-static tables, dynamics summary, lubrication
+    figures = 1  # the dynamics figures
+    if study.owns("contact", model):
+        figures += 1  # the grade's contact figure
+        if study.specimens(model):
+            gathers, figures = gathers + 1, figures + 1  # Figs. 9-11 of the specimens
+    if study.owns("mesh", model):
+        gathers, figures = gathers + 1, figures + 1  # the face load
+    if study.with_modification(model):
+        gathers, figures = gathers + 1, figures + 1  # the transmission error and its Harris map
+    if study.with_maps(model):
+        gathers, figures = gathers + 1, figures + 1
+    if study.with_sensitivity(model):
+        gathers, figures = gathers + 2, figures + 1  # the samples, the indices
+    return gathers, figures
+
+
 def plan_estimate(study: Any) -> dict[str, float]:
     """The jobs of a study and their estimated CPU time, from the config alone.
 
     Counts, per model, the per-realisation jobs it writes itself (surfaces to mesh tables,
     the deviations), the dynamics jobs (one per operating point), the map parts and the
-    sensitivity batches, then the BEM solves, plus :data:`_FIXED_JOBS` gathers and figures
-    per model, and sums each job's estimated seconds (:func:`job_resources`). Returns
+    sensitivity batches, then the BEM solves, each with its estimated seconds
+    (:func:`job_resources`), and the gathers and figures of each model and of the study
+    (:func:`_model_gathers`; :data:`_GATHER_SECONDS`, :data:`_FIGURE_SECONDS` each). Returns
     ``jobs``, ``cpu_seconds`` and, per family, ``jobs_<family>``.
+
+    The per-job seconds are those the runtime requests start from, with their margins (the
+    start-up, the step time): for the test profile the estimate is 504 s against the 300 s
+    its 133 jobs took on the project's 2-core machine (1.7 x); the counts are the plan's
+    (133 and 306 jobs for the test profile and the default study, as ``snakemake -n`` plans
+    them besides its ``all`` job; tests/workflow/test_resources.py).
     """
     from roughgear import config as cfg
     from roughgear.sensitivity import batch_count
@@ -223,13 +260,15 @@ def plan_estimate(study: Any) -> dict[str, float]:
         counts[f"jobs_{family}"] = counts.get(f"jobs_{family}", 0) + n
         seconds += n * job_resources(rule, study, **wildcards)["seconds"]
 
+    gathers, figures = _STUDY_GATHERS, _STUDY_FIGURES
     for model in study.names:
         config = study.model_config(model)
         for rule in ("surface", "two_flank", "asperities", "contact", "mesh"):
             for surface, _ in study.owns(rule, model):
                 add("surfaces" if rule != "mesh" else "mesh_dynamics", 1, rule, model=model, surface=surface)
         if study.with_deviations(model):
-            counts["jobs_mesh_dynamics"] = counts.get("jobs_mesh_dynamics", 0) + len(study.realisations(model))
+            for surface in study.surfaces(model):
+                add("mesh_dynamics", len(study.seeds(model, surface)), "deviations", model=model, surface=surface)
         for point in config["operating_points"]:
             add("mesh_dynamics", 1, "dynamics", model=model, operating_point=point)
         if study.with_maps(model):
@@ -240,10 +279,14 @@ def plan_estimate(study: Any) -> dict[str, float]:
             sens = config["sensitivity"]
             add("sensitivity", batch_count(sens["base_samples"], sens["morris"]["trajectories"],
                                            sens["batch_size"]), "sensitivity_batch", model=model)
+        model_gathers, model_figures = _model_gathers(study, model)
+        gathers, figures = gathers + model_gathers, figures + model_figures
     config = study.config
     if cfg.bem_enabled(config):
         for name in cfg.bem_surfaces(config):
             add("bem", 2 * len(config["bem"]["seeds"]), "contact_bem", surface=name)
-    fixed = _FIXED_JOBS // 2 * len(study.names)
-    jobs = sum(counts.values()) + fixed
-    return {"jobs": jobs, "cpu_seconds": seconds + fixed * _FIXED_SECONDS, **counts}
+        gathers, figures = gathers + 1, figures + 1
+    counts["jobs_gathers"], counts["jobs_figures"] = gathers, figures
+    jobs = sum(counts.values())
+    return {"jobs": jobs, "cpu_seconds": seconds + gathers * _GATHER_SECONDS + figures * _FIGURE_SECONDS,
+            **counts}

@@ -168,6 +168,9 @@ def test_a_large_plan_is_announced_with_its_numbers_and_a_small_one_is_not(tmp_p
     assert batches == 25  # ceil((16384 x 6 + 4 x 5) / 4096), the paper model's (the others have none)
     assert f"about {estimate['jobs']:.0f} jobs" in line and f"sensitivity {batches:.0f}" in line, line
     assert f"about {estimate['cpu_seconds'] / 3600:.1f} h of CPU time" in line, line
+    # the estimate counts the jobs the plan has (its `all` job aside), gathers and figures too
+    total = re.search(r"^total\s+(\d+)$", loud.stdout, flags=re.MULTILINE)
+    assert total and int(total.group(1)) == estimate["jobs"] + 1, (estimate, loud.stdout[-3000:])
 
 
 def test_a_sensitivity_design_of_too_many_batches_is_refused():
