@@ -41,9 +41,11 @@ FIGURES: Mapping[str, str] = MappingProxyType({
 #: The figures that set the models of a study side by side, file names.
 RUN_FIGURES: Mapping[str, str] = MappingProxyType({
     "fig14": "fig14_mesh_cycle.png",
+    "static_te": "static_te_mesh_cycle.png",
     "fig16": "fig16_rms_load.png",
     "fig17": "fig17_rms_speed.png",
     "grade_effect": "grade_effect.png",
+    "grade_split": "grade_split.png",
     "dynamic_factor": "dynamic_factor.png",
     "robustness": "robustness.png",
 })

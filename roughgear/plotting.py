@@ -227,6 +227,62 @@ def mesh_cycle_figure(quasi_static: Mapping[str, xr.Dataset], path: str | Path,
     _save(fig, path)
 
 
+def static_te_cycle_figure(models: Mapping[str, Mapping[str, xr.Dataset]], path: str | Path,
+                           first: str = "paper") -> None:
+    """The loaded static transmission error over a mesh cycle, every model, per grade.
+
+    The quasi-static mesh deflection delta along the line of action (``mesh_deflection_mean``,
+    the seed mean, rough contact of the model) at each torque of the tables, in um: the
+    loaded static TE of the model's perfect or modified involute (with tip relief and the
+    face lead where the model has them; the per-tooth ISO 1328-1 deviations are in each
+    relief model's ``loaded_transmission_error.png``). One column per grade, the reference
+    model ``first`` solid with smooth Hertz dotted, the other models dash-dot and dashed;
+    each line's label gives its peak-to-peak over the cycle.
+
+    Parameters
+    ----------
+    models : mapping
+        Model -> grade -> its quasi-static tables (the reference model first).
+    path : path-like
+        PNG to write.
+    first : str
+        The reference model.
+    """
+    grades = list(dict.fromkeys(grade for tables in models.values() for grade in tables))
+    fig, axes = plt.subplots(1, len(grades), figsize=(5.2 * len(grades), 4.4), squeeze=False, sharey=True)
+    styles = ("-", "-.", (0, (5, 1, 1, 1, 1, 1)), (0, (3, 1)), (0, (1, 1)), (0, (6, 2)))
+    for column, grade in enumerate(grades):
+        ax = axes[0, column]
+        reference = models.get(first, {}).get(grade)
+        shown = next(tables[grade] for tables in models.values() if grade in tables)
+        roll = np.degrees(shown["cycle_roll_angle"].values)
+        torques = shown["torque"].values
+        colours = plt.cm.plasma(np.linspace(0.0, 0.8, torques.size))
+        for style, (model, tables) in zip(styles, models.items()):
+            if grade not in tables:
+                continue
+            delta = tables[grade]["mesh_deflection_mean"]
+            for colour, torque in zip(colours, torques):
+                um = 1e6 * delta.sel(contact_model="proposed", torque=torque).values
+                ax.plot(roll, um, linestyle=style, color=colour,
+                        label=f"{model}, {torque:g} N m (p-p {np.ptp(um):.2f} um)")
+        if reference is not None:
+            for colour, torque in zip(colours, torques):
+                um = 1e6 * reference["mesh_deflection_mean"].sel(contact_model="hertz", torque=torque).values
+                ax.plot(roll, um, ":", color=colour, label=f"smooth Hertz, {torque:g} N m (p-p {np.ptp(um):.2f} um)")
+        ax.set_ylim(bottom=0.0)
+        _shade_single_contact(ax, roll, shown["pairs_in_contact"].values == 1)
+        ax.set_title(f"{grade} (grey: single-pair zone)", fontsize=10)
+        ax.set_xlabel("driving-gear roll angle in the mesh cycle (deg)")
+        ax.grid(True, alpha=0.3)
+        if column == len(grades) - 1:  # one legend, beside the last grade
+            ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.0, 1.0))
+    axes[0, 0].set_ylabel("loaded static TE, mesh deflection (um)")
+    fig.suptitle("loaded static transmission error over a mesh cycle (seed mean, each model's rough contact)",
+                 fontsize=10)
+    _save(fig, path)
+
+
 def _shade_single_contact(ax: Any, roll: np.ndarray, single: np.ndarray) -> None:
     ymin, ymax = ax.get_ylim()
     ax.fill_between(roll, ymin, ymax, where=single, color="0.85", zorder=0, label=None)
@@ -619,6 +675,70 @@ def grade_effect_figure(effect: pd.DataFrame, change: pd.DataFrame, path: str | 
     axes[0, 0].legend(fontsize=7, loc="lower left")
     fig.suptitle("grade effect: mean over seeds and its confidence interval; "
                  "change finest to coarsest grade (n.r.: not resolved by the seeds)", fontsize=9)
+    _save(fig, path)
+
+
+def grade_split_figure(change: pd.DataFrame, path: str | Path) -> None:
+    """Where the grade change of a model with deviations comes from: roughness or deviations.
+
+    One column per model whose change is split (``grade_change.csv`` rows with a
+    ``roughness_part``), rows RMS and peak-to-peak; per operating point (labelled with its
+    torque and speed) three bars, finest to coarsest grade: the roughness part (the change
+    of the model without deviations that shares its mesh tables, ``roughness_model``, with
+    that model's seed interval), the deviations' part (the rest, without an interval: the
+    two models share seeds) and the total (the model's own change with its interval).
+    A study without such a model gets one panel that says so.
+    """
+    metrics = [("rms_acceleration", "RMS change (m/s$^2$)"),
+               ("peak_to_peak_acceleration", "peak-to-peak change (m/s$^2$)")]
+    split = change[change["roughness_part"].notna()] if "roughness_part" in change else change.iloc[:0]
+    models = list(dict.fromkeys(split["model"]))
+    if not models:
+        fig, ax = plt.subplots(figsize=(6.0, 2.0))
+        ax.axis("off")
+        ax.text(0.5, 0.5, "no model of the study has deviations and a model without them\n"
+                "that shares its mesh tables: no split of the grade change", ha="center", va="center")
+        _save(fig, path)
+        return
+    fig, axes = plt.subplots(len(metrics), len(models), figsize=(4.6 * len(models), 6.4), squeeze=False)
+    kinds = [("roughness", "C0"), ("deviations", "C3"), ("total", "0.35")]
+    for col, model in enumerate(models):
+        for row, (metric, label) in enumerate(metrics):
+            ax = axes[row, col]
+            rows = split[(split["model"] == model) & (split["metric"] == metric)]
+            points = list(dict.fromkeys(rows["operating_point"]))
+            rows = rows.set_index("operating_point").reindex(points)
+            rough_model = str(rows["roughness_model"].iloc[0]) if "roughness_model" in rows else ""
+            base = change[(change["model"] == rough_model) & (change["metric"] == metric)]
+            base = base.set_index("operating_point").reindex(points)
+            x = np.arange(len(points))
+            values = {"roughness": (rows["roughness_part"], base["ci_low"], base["ci_high"]),
+                      "deviations": (rows["deviation_part"], None, None),
+                      "total": (rows["change"], rows["ci_low"], rows["ci_high"])}
+            for i, (kind, colour) in enumerate(kinds):
+                mean, low, high = values[kind]
+                mean = mean.to_numpy(dtype=float)
+                err = None
+                if low is not None and np.isfinite(low.to_numpy(dtype=float)).any():  # one seed: none
+                    err = np.nan_to_num(np.vstack([mean - low.to_numpy(dtype=float),
+                                                   high.to_numpy(dtype=float) - mean]))
+                label_of = {"roughness": f"roughness ({rough_model})", "deviations": "deviations",
+                            "total": f"total ({model})"}[kind]
+                ax.bar(x + (i - 1) * 0.27, mean, 0.25, yerr=err, capsize=2, color=colour, label=label_of)
+            ax.axhline(0.0, color="k", linewidth=0.6)
+            ax.set_xticks(x, [f"{p}\n{t:.0f} N m\n{v:.0f} rpm" for p, t, v in
+                              zip(points, rows["torque_Nm"], rows["speed_rpm"])], fontsize=7)
+            ax.grid(True, axis="y", alpha=0.3)
+            if col == 0:
+                ax.set_ylabel(label)
+            if row == 0:
+                first = rows.iloc[0] if len(rows) else None
+                grades = "" if first is None or "from_grade" not in rows else \
+                    f": {first['from_grade']} to {first['to_grade']}"
+                ax.set_title(f"{model}{grades}", fontsize=10)
+                ax.legend(fontsize=7)
+    fig.suptitle("grade change split into its roughness and deviation parts\n(mean over seeds; "
+                 "the seed interval where there are two seeds or more)", fontsize=9)
     _save(fig, path)
 
 

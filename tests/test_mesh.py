@@ -248,3 +248,27 @@ def test_the_compiled_law_inversion_is_numpys_row_by_row():
     exact = unfused_interp()  # numpy.interp without fused multiply-adds (tests/host.py)
     assert_same(got, expected, exact)
     assert_same(mesh.pair_force_table(law, grid), expected, exact)
+
+
+def test_the_static_te_figure_draws_the_quasi_static_deflection_of_every_model(contact_dataset, tmp_path,
+                                                                            monkeypatch):
+    """static_te_mesh_cycle.png: each line is 1e6 x the quasi-static mesh deflection of its
+    model and torque (um), labelled with its peak-to-peak; the reference model's smooth
+    Hertz contact beside it."""
+    from roughgear import plotting
+
+    config, curves = contact_dataset
+    quasi = quasi_static_job([run_mesh(config, curves)], [125.0, 600.0])
+    drawn = []
+    real_save = plotting._save
+    monkeypatch.setattr(plotting, "_save", lambda fig, path: drawn.append(fig) or real_save(fig, path))
+    plotting.static_te_cycle_figure({"paper": {"grade6": quasi}, "complete": {"grade6": quasi}},
+                                    tmp_path / "te.png", first="paper")
+    assert (tmp_path / "te.png").read_bytes()[:4] == b"\x89PNG"
+    lines = {line.get_label(): line.get_ydata() for line in drawn[0].axes[0].get_lines()}
+    for model, contact in (("paper", "proposed"), ("complete", "proposed"), ("smooth Hertz", "hertz")):
+        for torque in (125.0, 600.0):
+            want = 1e6 * quasi["mesh_deflection_mean"].sel(contact_model=contact, torque=torque).values
+            label = f"{model}, {torque:g} N m (p-p {np.ptp(want):.2f} um)"
+            np.testing.assert_array_equal(lines[label], want)
+    assert len(lines) == 6

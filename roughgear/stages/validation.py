@@ -91,7 +91,8 @@ def grade_effect_job(summaries: Mapping[str, Any], grades: list[str], splits: li
         :func:`roughgear.grade_effect.grade_statistics` (``grade_effect.csv``).
     change : pandas.DataFrame
         :func:`roughgear.grade_effect.grade_change` from ``grades[0]`` to ``grades[-1]``,
-        with the columns ``roughness_part``, ``deviation_part`` and ``deviation_share`` of
+        with the columns ``roughness_model``, ``roughness_part``, ``deviation_part`` and
+        ``deviation_share`` of
         :func:`roughgear.grade_effect.grade_change_split` for the split models
         (``grade_change.csv``).
     """
@@ -106,10 +107,11 @@ def grade_effect_job(summaries: Mapping[str, Any], grades: list[str], splits: li
     parts = [grade_effect.grade_change_split(change, roughness=a, complete=b) for a, b in splits]
     if parts:
         split = pd.concat(parts, ignore_index=True)[
-            ["model", "operating_point", "metric", "roughness_part", "deviation_part", "deviation_share"]]
+            ["model", "operating_point", "metric", "roughness_model", "roughness_part", "deviation_part",
+             "deviation_share"]]
         change = change.merge(split, on=["model", "operating_point", "metric"], how="left")
     else:
-        change = change.assign(roughness_part=float("nan"), deviation_part=float("nan"),
+        change = change.assign(roughness_model="", roughness_part=float("nan"), deviation_part=float("nan"),
                                deviation_share=float("nan"))
     return effect, change
 

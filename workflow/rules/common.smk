@@ -404,6 +404,7 @@ def grade_effect_targets():
             at("grade_effect"),
             at("grade_change"),
             layout.run_figure(RUN, "grade_effect"),
+            layout.run_figure(RUN, "grade_split"),
             at("dynamic_factor"),
             at("modes"),
             layout.run_figure(RUN, "dynamic_factor"),
@@ -415,7 +416,10 @@ def all_targets():
     return (
         [path for model in MODELS for path in model_targets(model)]
         + [at("table2"), at("database")]
-        + [layout.run_figure(RUN, name) for name in ("fig14", "fig16", "fig17")]
+        + [
+            layout.run_figure(RUN, name)
+            for name in ("fig14", "static_te", "fig16", "fig17")
+        ]
         + grade_effect_targets()
         + EXTRA_TARGETS
     )

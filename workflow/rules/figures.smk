@@ -84,9 +84,14 @@ rule fig14:
         quasi_static=[path for model in MODELS for path in _quasi_static_of(model)],
         code=script_code("fig14"),
     output:
-        report(
+        fig14=report(
             layout.run_figure(RUN, "fig14"),
             caption="../report/fig14.rst",
+            category="Mesh stiffness (paper Sec. 2.3, 3.2)",
+        ),
+        static_te=report(
+            layout.run_figure(RUN, "static_te"),
+            caption="../report/static_te.rst",
             category="Mesh stiffness (paper Sec. 2.3, 3.2)",
         ),
     log:
@@ -235,9 +240,14 @@ rule grade_effect_figure:
         change=at("grade_change"),
         code=script_code("grade_effect_figure"),
     output:
-        report(
+        effect=report(
             layout.run_figure(RUN, "grade_effect"),
             caption="../report/grade_effect_figure.rst",
+            category="Grade effect",
+        ),
+        split=report(
+            layout.run_figure(RUN, "grade_split"),
+            caption="../report/grade_split_figure.rst",
             category="Grade effect",
         ),
     log:

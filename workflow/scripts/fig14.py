@@ -1,7 +1,7 @@
 """Rule `fig14`: contact and mesh stiffness over a mesh cycle, proposed vs traditional (paper
 Fig. 14) in the study's reference model (first in the params), and every other model's mesh
-stiffness beside it and
-smooth Hertz."""
+stiffness beside it and smooth Hertz; and the loaded static transmission error over the
+cycle of every model (static_te_mesh_cycle.png)."""
 
 from roughgear import plotting
 from roughgear.io import read_netcdf
@@ -12,4 +12,5 @@ with script_logging(snakemake.log[0]):
               for model, files in snakemake.params.models.items()}
     first = next(iter(models))
     others = {model: tables for model, tables in models.items() if model != first}
-    plotting.mesh_cycle_figure(models[first], snakemake.output[0], others, first=first)
+    plotting.mesh_cycle_figure(models[first], snakemake.output.fig14, others, first=first)
+    plotting.static_te_cycle_figure(models, snakemake.output.static_te, first=first)

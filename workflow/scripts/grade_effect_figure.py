@@ -1,9 +1,12 @@
-"""Rule `grade_effect_figure`: the grade-effect tables as a figure -> results/{run}/{model}/figures/grade_effect.png."""
+"""Rule `grade_effect_figure`: the grade-effect tables as figures -> results/{run}/figures/
+grade_effect.png (per grade and model) and grade_split.png (the change's roughness and
+deviation parts)."""
 
 from roughgear import plotting
 from roughgear.io import read_csv
 from roughgear.scripting import script_logging
 
 with script_logging(snakemake.log[0]):
-    plotting.grade_effect_figure(read_csv(snakemake.input.effect), read_csv(snakemake.input.change),
-                                 snakemake.output[0])
+    change = read_csv(snakemake.input.change)
+    plotting.grade_effect_figure(read_csv(snakemake.input.effect), change, snakemake.output.effect)
+    plotting.grade_split_figure(change, snakemake.output.split)
