@@ -383,26 +383,39 @@ def spectrum_cascade_figure(summary: xr.Dataset, points: Sequence[str], along: s
 
 
 def mesh_stiffness_factors_figure(fig20: xr.Dataset, path: str | Path) -> None:
-    """Paper Fig. 20 analogue: dynamic mesh stiffness traces for each varied factor."""
-    panels = (("mesh_stiffness_torque", "torque", "N m", "(a) input torque"),
-              ("mesh_stiffness_speed", "speed", "rpm", "(b) speed"),
-              ("mesh_stiffness_dimension", "fractal_dimension", "", "(c) fractal dimension D"),
-              ("mesh_stiffness_roughness", "fractal_roughness", "m", "(d) fractal roughness G"))
-    fig, axes = plt.subplots(2, 2, figsize=(11, 7), sharex=True)
-    time_ms = 1e3 * fig20["time"].values
-    for ax, (name, dim, unit, title) in zip(axes.ravel(), panels):
+    """Paper Fig. 20 analogue: dynamic mesh stiffness traces for each varied factor.
+
+    The traces are drawn over the driving gear's rotation, 6 n t degrees at n rpm: the
+    paper draws them over time, where the traces of two speeds run out of phase after the
+    first mesh period and panel (b) cannot be read; in rotation every speed's mesh cycles
+    line up (360 / z_p degrees each), and panel (b) shows the common range of its speeds.
+    The other panels are at the maps' base speed.
+    """
+    panels = (("mesh_stiffness_torque", "torque", "{:.0f} N m", "(a) input torque"),
+              ("mesh_stiffness_speed", "speed", "{:.0f} rpm", "(b) speed"),
+              ("mesh_stiffness_dimension", "fractal_dimension", "D = {:.3g}", "(c) fractal dimension D"),
+              ("mesh_stiffness_roughness", "fractal_roughness", "G = {:.3g} m", "(d) fractal roughness G"))
+    fig, axes = plt.subplots(2, 2, figsize=(11, 7))
+    time = fig20["time"].values
+    base_speed = float(fig20.attrs["base_speed_rpm"])
+    for ax, (name, dim, label, title) in zip(axes.ravel(), panels):
         da = fig20[name]
         values = da[dim].values
         colours = plt.cm.viridis(np.linspace(0.0, 0.9, values.size))
+        ends = []
         for colour, value in zip(colours, values):
-            ax.plot(time_ms, da.sel({dim: value}).values / 1e9, color=colour, linewidth=0.9,
-                    label=f"{value:.3g} {unit}".strip())
-        ax.set_title(title)
+            speed = float(value) if dim == "speed" else base_speed
+            rotation = 6.0 * speed * time  # degrees
+            ends.append(rotation[-1])
+            ax.plot(rotation, da.sel({dim: value}).values / 1e9, color=colour, linewidth=0.9,
+                    label=label.format(value))
+        ax.set_xlim(0.0, min(ends))
+        ax.set_title(title if dim != "speed" else f"{title}: the common rotation of the speeds")
         ax.set_ylabel("mesh stiffness (10$^9$ N/m)")
+        ax.set_xlabel("driving-gear rotation (deg)")
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7, ncol=2)
-    for ax in axes[1]:
-        ax.set_xlabel("time (ms)")
+    fig.tight_layout()
     _model_title(fig, fig20)
     _save(fig, path)
 

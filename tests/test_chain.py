@@ -172,7 +172,7 @@ def test_a_map_run_with_deviations_is_the_models_dynamics_stage_run(study):
     assert abs(smooth.rms_acceleration / ours.rms_acceleration - 1.0) > 0.02
 
 
-def test_a_models_maps_run_through_part_gather_figures_and_database(study, tmp_path):
+def test_a_models_maps_run_through_part_gather_figures_and_database(study, tmp_path, monkeypatch):
     """The map stage of a model with deviations, in-process on the test profile's grids
     (one seed; config/test leaves its maps to this test): part jobs, the gather, Figs. 20-22
     and the database's maps rows."""
@@ -203,6 +203,18 @@ def test_a_models_maps_run_through_part_gather_figures_and_database(study, tmp_p
     png = tmp_path / "fig22.png"
     plotting.vibration_maps_figure(fig22, png)
     assert png.stat().st_size > 10_000
+    # Fig. 20 over the driving gear's rotation, 6 n t degrees: the speeds' mesh cycles line up
+    drawn = []
+    real_save = plotting._save
+    monkeypatch.setattr(plotting, "_save", lambda fig, path: drawn.append(fig) or real_save(fig, path))
+    plotting.mesh_stiffness_factors_figure(gathered["fig20"], tmp_path / "fig20.png")
+    speeds = gathered["fig20"]["speed"].values
+    lines = drawn[0].axes[1].get_lines()
+    time = gathered["fig20"]["time"].values
+    for line, speed in zip(lines, speeds, strict=True):
+        np.testing.assert_allclose(line.get_xdata(), 6.0 * speed * time)
+        assert line.get_label() == f"{speed:.0f} rpm"
+    assert drawn[0].axes[1].get_xlim()[1] == pytest.approx(6.0 * speeds.min() * time[-1])
     # written where the rules write them, every file holds the catalogued variables and units
     from roughgear.io import write_netcdf
 
