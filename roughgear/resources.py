@@ -102,7 +102,8 @@ def deviations_job(gear: Mapping[str, Any], deviations: Mapping[str, Any]) -> di
     from roughgear.gear.geometry import hunting_period
 
     elements = hunting_period(int(gear["teeth_driving"]), int(gear["teeth_driven"])) * int(deviations["positions"])
-    seconds = _START_SECONDS + elements * 2e-7
+    # 3.1e-7 s per element measured at 1000/999 teeth on an idle machine, 6.6e-7 beside a test run
+    seconds = _START_SECONDS + elements * 5e-7
     return {"mem_mb": _megabytes(elements * _BYTES_PER_SEPARATION), "runtime": _minutes(seconds),
             "seconds": seconds}
 

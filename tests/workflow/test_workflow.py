@@ -134,7 +134,8 @@ def test_changing_one_grade_reruns_its_chain_the_dynamics_and_the_gathers(comple
     config = load_config(TEST_CONFIG)
     expected |= {f"{PAPER}/dynamics/{p}.nc" for p in config["operating_points"]}
     expected |= {f"{RUN}/validation/table2.csv", f"{PAPER}/figures/contact_stiffness_grades.png",
-                 f"{RUN}/figures/fig14_mesh_cycle.png", f"{PAPER}/dynamics/summary.nc",
+                 f"{RUN}/figures/fig14_mesh_cycle.png", f"{RUN}/figures/static_te_mesh_cycle.png",
+                 f"{PAPER}/dynamics/summary.nc",
                  f"{RUN}/roughgear.sqlite"}
     expected |= {f"{PAPER}/figures/fig{n}_{name}.png" for n, name in
                  ((15, "acceleration"), (18, "spectra_speed"), (19, "spectra_load"))}
@@ -142,7 +143,8 @@ def test_changing_one_grade_reruns_its_chain_the_dynamics_and_the_gathers(comple
     # the grade effect and the dynamic factor read the paper model's summary; its
     # lubrication check reads the grade's flanks
     expected |= {f"{RUN}/validation/grade_effect.csv", f"{RUN}/validation/grade_change.csv",
-                 f"{RUN}/figures/grade_effect.png", f"{RUN}/validation/dynamic_factor.csv",
+                 f"{RUN}/figures/grade_effect.png", f"{RUN}/figures/grade_split.png",
+                 f"{RUN}/validation/dynamic_factor.csv",
                  f"{RUN}/validation/modes.csv", f"{RUN}/figures/dynamic_factor.png",
                  f"{PAPER}/dynamics/lubrication.nc"}
     # the face-load check reads every mesh table of the paper's model
