@@ -82,17 +82,24 @@ def test_a_script_s_sources_hold_its_modules_and_their_packages():
     assert "roughgear/dynamics/kernel.py" not in sources
 
 
+def _tiny_project(root, script_source):
+    """A package ``roughgear`` with ``__init__.py`` and ``a.py`` under ``root``, and a job
+    script ``job.py`` of ``script_source``: (the package directory, the script)."""
+    package = root / "roughgear"
+    package.mkdir()
+    (package / "__init__.py").write_text("")
+    (package / "a.py").write_text("x = 1\n")
+    script = root / "job.py"
+    script.write_text(script_source)
+    return package, script
+
+
 def test_a_code_stamp_changes_exactly_when_a_source_does(tmp_path):
     import os
 
     from roughgear.sources import code_stamp
 
-    package = tmp_path / "roughgear"
-    package.mkdir()
-    (package / "__init__.py").write_text("")
-    (package / "a.py").write_text("x = 1\n")
-    script = tmp_path / "job.py"
-    script.write_text("import roughgear.a\n")
+    package, script = _tiny_project(tmp_path, "import roughgear.a\n")
     os.utime(package / "a.py", ns=(10**18, 10**18))
     os.utime(package / "__init__.py", ns=(9 * 10**17, 9 * 10**17))
     os.utime(script, ns=(8 * 10**17, 8 * 10**17))
@@ -122,12 +129,7 @@ def test_the_stamps_index_serves_a_parse_only_while_no_package_file_changed(tmp_
 
     from roughgear import sources
 
-    package = tmp_path / "roughgear"
-    package.mkdir()
-    (package / "__init__.py").write_text("")
-    (package / "a.py").write_text("x = 1\n")
-    script = tmp_path / "job.py"
-    script.write_text("from roughgear import b\nimport roughgear.a\n")
+    package, script = _tiny_project(tmp_path, "from roughgear import b\nimport roughgear.a\n")
     stamps = tmp_path / "stamps"
     walks = []
     real = sources.script_sources
