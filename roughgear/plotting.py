@@ -322,7 +322,9 @@ def acceleration_figure(runs: Mapping[str, xr.Dataset], mesh_periods: int, path:
     _save(fig, path)
 
 
-_MODEL_STYLES = ("--", ":", "-.")
+#: line styles of the models beside the reference one (solid), one each for the default
+#: study's four (three had complete and complete_relief in one style)
+_MODEL_STYLES = ("--", ":", "-.", (0, (5, 1, 1, 1, 1, 1)), (0, (8, 2)), (0, (1, 3)))
 
 
 def rms_figure(summary: xr.Dataset, points: Sequence[str], along: str, path: str | Path,
@@ -333,7 +335,7 @@ def rms_figure(summary: xr.Dataset, points: Sequence[str], along: str, path: str
     model of ``others`` (name -> its dynamics summary) in the same colours with its own line
     style.
     """
-    fig, ax = plt.subplots(figsize=(6.4, 4.6))
+    fig, ax = plt.subplots(figsize=(9.6 if others else 7.4, 4.6))
     x = summary[along].sel(operating_point=list(points)).values
     colours = {}
     for name in summary["surface"].values:
@@ -351,9 +353,11 @@ def rms_figure(summary: xr.Dataset, points: Sequence[str], along: str, path: str
     ax.set_ylabel("RMS vertical acceleration of the driving gear (m/s$^2$)")
     fixed = "speed" if along == "torque" else "torque"
     value = float(summary[fixed].sel(operating_point=points[0])) if len(points) else float("nan")
-    ax.set_title(f"at {fixed} {value:g} {'rpm' if fixed == 'speed' else 'N m'} (bars: SD over seeds)")
+    ax.set_title(f"at {fixed} {value:.0f} {'rpm' if fixed == 'speed' else 'N m'} (bars: SD over seeds)")
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7, ncol=2 if others else 1)
+    # beside the axes: inside, the legend of five models and three grades hid a point
+    ax.legend(fontsize=7, ncol=1, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
+    fig.tight_layout()
     _save(fig, path)
 
 
