@@ -5,9 +5,10 @@ the job's own: imports, arrays, the dataset it writes) and prints its measured p
 wall time beside the ``mem_mb`` and estimated ``seconds`` that ``roughgear.resources``
 gives the job of that size in the study, and the ratios. The cases:
 
-- dynamics: one operating point of one realisation (the paper's model, grade 6, the
-  smooth-Hertz table of the default grids) at 2000 rpm and at 20 rpm (7800 and 780,000
-  recorded samples of the default 182-period record);
+- dynamics: one operating point (the paper's model, grade 6, the smooth-Hertz table of the
+  default grids) at 2000 rpm and at 20 rpm of one realisation (7800 and 780,000 recorded
+  samples of the default 182-period record) and at 1 rpm of two (15.6 million each), the
+  records held until they are written stacked, as the stage does;
 - mesh tables: the default grids (201 positions, 200 x 200 cycle x forces, 400
   deflections) and 700 points a side, the three contact models;
 - deviations: one realisation's ISO 1328-1 draw and the no-load separation over a hunting
@@ -34,8 +35,11 @@ import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))  # the checkout, installed or not
-CASES = [("dynamics", 2000.0), ("dynamics", 20.0), ("mesh", 201), ("mesh", 700),
+CASES = [("dynamics", 2000.0), ("dynamics", 20.0), ("dynamics", 1.0), ("mesh", 201), ("mesh", 700),
          ("deviations", 35), ("deviations", 1000)]
+#: realisations of a dynamics case: the 1 rpm job of two (issue 29 measured 9123 MB for it,
+#: with one realisation counted); the others one
+_REALISATIONS = {1.0: 2}
 
 
 def _study_file(kind: str, size: float, directory: Path) -> Path:
@@ -45,7 +49,7 @@ def _study_file(kind: str, size: float, directory: Path) -> Path:
     config = copy.deepcopy(read_config_file(ROOT / "config" / "config.yaml"))
     config.setdefault("mesh", {})
     config["surfaces"] = {"grade6": config["surfaces"]["grade6"]}
-    config["surface_defaults"]["realisations"] = 1
+    config["surface_defaults"]["realisations"] = _REALISATIONS.get(float(size), 1) if kind == "dynamics" else 1
     config["validation"]["measured_vibration"] = {}
     config["bem"] = {**config.get("bem", {}), "enabled": False}
     if kind == "dynamics":
@@ -124,10 +128,13 @@ def child(kind: str, size: float, study_path: str) -> None:
         ds = tables_dataset(tables, surface="grade6", seed=0,
                             parameters={"gear": params["gear"], "material": params["material"],
                                         "mesh": params["mesh_params"], "sample_length": params["sample_length"]})
-        if kind == "dynamics":
+        if kind == "dynamics":  # every realisation's record held until they are written stacked
+            from roughgear.stages.dynamics import stack_runs
+
             dynamics = {**dynamics_options(config), "contact_model": "hertz"}
-            ds = dynamics_job(ds, gear=config["gear"], dynamics=dynamics,
-                              operating_point=config["operating_points"]["op1"], name="op1")
+            ds = stack_runs([dynamics_job(ds, gear=config["gear"], dynamics=dynamics,
+                                          operating_point=config["operating_points"]["op1"], name="op1")
+                             for _ in study.realisations(_model(kind))])
     with tempfile.TemporaryDirectory() as tmp:
         write_netcdf(ds, Path(tmp) / "out.nc")
     seconds = time.perf_counter() - start
@@ -151,7 +158,8 @@ def main(kinds: list[str]) -> None:
             out = subprocess.run([sys.executable, __file__, "--child", kind, str(size), str(path)], check=True,
                                  capture_output=True, text=True, cwd=ROOT).stdout.strip().splitlines()[-1]
             measured = json.loads(out)
-            label = {"dynamics": f"dynamics at {size:g} rpm", "mesh": f"mesh tables, {size:g} a side",
+            label = {"dynamics": f"dynamics at {size:g} rpm, {_REALISATIONS.get(size, 1)} real.",
+                     "mesh": f"mesh tables, {size:g} a side",
                      "deviations": f"deviations, {size:g}/{size - 1:g} teeth"}[kind]
             print(f"{label:<34s} {declared['mem_mb']:9d} {measured['rss_mb']:9.0f} "
                   f"{declared['mem_mb'] / measured['rss_mb']:6.2f}   {declared['seconds']:10.1f} "

@@ -13,7 +13,8 @@ profile's run against its measured peak), with a margin, so a job is never short
 - a dynamics record holds about :data:`BYTES_PER_SAMPLE` bytes per output sample (state,
   accelerations, mesh quantities, the spectrum and the dataset's copies: measured 360 B
   between 7800 and 780,000 samples; a 1 rpm record of 15.6 million samples peaked at
-  5.6 GB);
+  5.6 GB; a 1 rpm job of two realisations, held and written stacked, 15518 MB, 490 B per
+  sample, against the 13890 MB that 450 B asked: ``benchmarks/bench_resources.py``);
 - a mesh table job about :data:`BYTES_PER_TABLE_POINT` bytes per (model, position, force or
   deflection) point (measured 185 B between 201 and 700 points a side; 2000 points a side
   peaked at 4.2 GB);
@@ -47,7 +48,7 @@ _FIGURE_SECONDS = 3.5
 _STUDY_GATHERS, _STUDY_FIGURES = 4, 4
 
 BASE_MB = 500
-BYTES_PER_SAMPLE = 450.0
+BYTES_PER_SAMPLE = 550.0  # 490 B measured at two 1 rpm records held (12 % margin)
 BYTES_PER_TABLE_POINT = 220.0
 SECONDS_PER_STEP = 3.0e-7  # about 2 x the measured 1.4e-7 s
 #: Seconds per grid node (and per sweep level, for the contact sweep and the BEM) of the grid
