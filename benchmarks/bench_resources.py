@@ -11,13 +11,16 @@ gives the job of that size in the study, and the ratios. The cases:
   records held until they are written stacked, as the stage does;
 - mesh tables: the default grids (201 positions, 200 x 200 cycle x forces, 400
   deflections) and 700 points a side, the three contact models;
+- the dynamics summary of the 1 rpm file (the stacked records of the case above, kept from
+  it), read in a fresh process of its own;
 - deviations: one realisation's ISO 1328-1 draw and the no-load separation over a hunting
   period of ``complete_deviations``, at the default 35/34 teeth (1190 mesh periods) and at
   1000/999 teeth (999,000 mesh periods, the size issue 29 measured 2110 MB at).
 
 The baseline of this benchmark is the measurement: a ratio asked / measured above 1 means
 the job asks for enough; the printed ratio is the margin.
-Run: python benchmarks/bench_resources.py [case ...]   (cases: dynamics mesh deviations)
+Run: python benchmarks/bench_resources.py [case ...]   (cases: dynamics summary mesh deviations;
+summary needs the 1 rpm dynamics case run before it in the same call)
 """
 
 from __future__ import annotations
@@ -35,8 +38,8 @@ import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))  # the checkout, installed or not
-CASES = [("dynamics", 2000.0), ("dynamics", 20.0), ("dynamics", 1.0), ("mesh", 201), ("mesh", 700),
-         ("deviations", 35), ("deviations", 1000)]
+CASES = [("dynamics", 2000.0), ("dynamics", 20.0), ("dynamics", 1.0), ("summary", 1.0), ("mesh", 201),
+         ("mesh", 700), ("deviations", 35), ("deviations", 1000)]
 #: realisations of a dynamics case: the 1 rpm job of two (issue 29 measured 9123 MB for it,
 #: with one realisation counted); the others one
 _REALISATIONS = {1.0: 2}
@@ -49,10 +52,11 @@ def _study_file(kind: str, size: float, directory: Path) -> Path:
     config = copy.deepcopy(read_config_file(ROOT / "config" / "config.yaml"))
     config.setdefault("mesh", {})
     config["surfaces"] = {"grade6": config["surfaces"]["grade6"]}
-    config["surface_defaults"]["realisations"] = _REALISATIONS.get(float(size), 1) if kind == "dynamics" else 1
+    config["surface_defaults"]["realisations"] = (_REALISATIONS.get(float(size), 1) if kind in ("dynamics", "summary")
+                                                   else 1)
     config["validation"]["measured_vibration"] = {}
     config["bem"] = {**config.get("bem", {}), "enabled": False}
-    if kind == "dynamics":
+    if kind in ("dynamics", "summary"):
         config["operating_points"] = {"op1": {"torque": 250.0, "speed_rpm": float(size)}}
         config["dynamics"]["figure_operating_point"] = "op1"
         config["models"] = {"paper": {}}
@@ -82,6 +86,11 @@ def _study_file(kind: str, size: float, directory: Path) -> Path:
     return path
 
 
+def _kept(size: float) -> Path:
+    """Where the dynamics case at ``size`` rpm leaves its file for the summary case."""
+    return Path(tempfile.gettempdir()) / f"roughgear-bench-dynamics-{size:g}rpm.nc"
+
+
 def _model(kind: str) -> str:
     return "complete_deviations" if kind == "deviations" else "paper"
 
@@ -104,7 +113,12 @@ def child(kind: str, size: float, study_path: str) -> None:
     study = load_study(study_path)
     config = study.model_config(_model(kind))
     start = time.perf_counter()
-    if kind == "deviations":
+    if kind == "summary":
+        from roughgear.io import read_netcdf
+        from roughgear.stages.dynamics import dynamics_summary_job, runs_of
+
+        ds = dynamics_summary_job(list(runs_of(read_netcdf(_kept(size)))))
+    elif kind == "deviations":
         params = slices.rule_slice("deviations", config, model=_model(kind), surface="grade6")["deviations"]
         ds = deviations_job(gear=params["gear"], grade=params["grade"], fraction=params["fraction"],
                             settings=params["settings"], base_seed=params["base_seed"], seed=0, name="grade6")
@@ -132,11 +146,17 @@ def child(kind: str, size: float, study_path: str) -> None:
             from roughgear.stages.dynamics import stack_runs
 
             dynamics = {**dynamics_options(config), "contact_model": "hertz"}
-            ds = stack_runs([dynamics_job(ds, gear=config["gear"], dynamics=dynamics,
-                                          operating_point=config["operating_points"]["op1"], name="op1")
-                             for _ in study.realisations(_model(kind))])
+            runs = []
+            for index, _ in enumerate(study.realisations(_model(kind))):  # one table, seeds 0, 1, ...
+                run = dynamics_job(ds, gear=config["gear"], dynamics=dynamics,
+                                   operating_point=config["operating_points"]["op1"], name="op1")
+                run.attrs["seed"] = index
+                runs.append(run)
+            ds = stack_runs(runs)
     with tempfile.TemporaryDirectory() as tmp:
         write_netcdf(ds, Path(tmp) / "out.nc")
+        if kind == "dynamics" and size in _REALISATIONS:  # the summary case's input
+            Path(tmp, "out.nc").replace(_kept(size))
     seconds = time.perf_counter() - start
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # KiB on Linux
     print(json.dumps({"rss_mb": peak, "seconds": seconds}))
@@ -153,12 +173,19 @@ def main(kinds: list[str]) -> None:
             if kinds and kind not in kinds:
                 continue
             path = _study_file(kind, size, Path(tmp))
-            declared = job_resources(kind, load_study(path), model=_model(kind), surface="grade6",
-                                     operating_point="op1")
+            if kind == "summary":  # as the rule asks: from its input's size
+                from roughgear.resources import gather_job
+
+                declared = {**gather_job(_kept(size).stat().st_size / 2**20), "seconds": float("nan"),
+                            "runtime": 5}
+            else:
+                declared = job_resources(kind, load_study(path), model=_model(kind), surface="grade6",
+                                         operating_point="op1")
             out = subprocess.run([sys.executable, __file__, "--child", kind, str(size), str(path)], check=True,
                                  capture_output=True, text=True, cwd=ROOT).stdout.strip().splitlines()[-1]
             measured = json.loads(out)
             label = {"dynamics": f"dynamics at {size:g} rpm, {_REALISATIONS.get(size, 1)} real.",
+                     "summary": f"summary of the {size:g} rpm file",
                      "mesh": f"mesh tables, {size:g} a side",
                      "deviations": f"deviations, {size:g}/{size - 1:g} teeth"}[kind]
             print(f"{label:<34s} {declared['mem_mb']:9d} {measured['rss_mb']:9.0f} "

@@ -35,6 +35,8 @@ ROOT = Path(__file__).resolve().parents[1]
 PARTS = ("dynamics", "contact")
 #: the directory where the background compilation says it is done (``<part>.done``)
 _BACKGROUND = "ROUGHGEAR_TEST_WARM_UP"
+#: the compilation processes this process started (stopped at the end of the session)
+_COMPILING: list[subprocess.Popen] = []
 
 
 def warm_up_part(part: str) -> None:
@@ -84,6 +86,7 @@ def _start_background_compilation() -> None:
     for part in PARTS:
         process = subprocess.Popen([sys.executable, "-c", f"import tests.conftest as c; c.warm_up_part({part!r})"],
                                    cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        _COMPILING.append(process)
 
         def wait(process=process, part=part, start=time.perf_counter()):
             _, error = process.communicate()
@@ -111,6 +114,14 @@ def _wait_for_background_compilation(timeout: float = 900.0) -> str:
         status, seconds, *error = done.read_text().split(maxsplit=2)
         said.append(f"{part} {seconds} s" if status == "0" else f"{part} failed: {' '.join(error)[-300:]}")
     return ", ".join(said)
+
+
+def pytest_unconfigure(config):
+    """A session that ends before the compilation does (an error in collection, say) leaves
+    no compiling process behind."""
+    for process in _COMPILING:
+        if process.poll() is None:
+            process.kill()
 
 
 def pytest_configure(config):
