@@ -111,13 +111,15 @@ def deviations_job(gear: Mapping[str, Any], deviations: Mapping[str, Any]) -> di
 
 #: Memory of a gather per MB of its (compressed netCDF) inputs, loaded whole and reduced;
 #: and the least it asks (the former fixed request). At the test profile's 10 MB of
-#: operating-point files the summary used 144 MB.
-_GATHER_MB_PER_INPUT_MB = 10.0
+#: operating-point files the summary used 144 MB; of the 2570 MB file of a 1 rpm job of two
+#: realisations 5278 MB, 2.05 MB per input MB (benchmarks/bench_resources.py): four asks
+#: twice that (ten asked 26703 MB, five times it).
+_GATHER_MB_PER_INPUT_MB = 4.0
 _GATHER_MIN_MB = 2000
 
 
 def gather_job(input_mb: float) -> dict[str, int]:
-    """A gather that loads its inputs whole (the dynamics summary): 1000 MB and ten times its
+    """A gather that loads its inputs whole (the dynamics summary): 1000 MB and four times its
     inputs' size, at least 2000 MB."""
     return {"mem_mb": int(max(_GATHER_MIN_MB, 1000 + _GATHER_MB_PER_INPUT_MB * float(input_mb)))}
 

@@ -111,8 +111,10 @@ def test_a_deviations_job_asks_for_its_hunting_period_and_a_gather_for_its_input
 
     assert deviations_job({"teeth_driving": 1000, "teeth_driven": 999}, {"positions": 65})["mem_mb"] >= 2185 + 200
     assert deviations_job({"teeth_driving": 35, "teeth_driven": 34}, {"positions": 65})["mem_mb"] <= 600
-    # (the input size of that 1 rpm case was not recorded: the ask grows with it, 10 MB per MB)
-    assert gather_job(10.0)["mem_mb"] == 2000 and gather_job(500.0)["mem_mb"] == 6000
+    # the summary of a 1 rpm job of two realisations (a 2570 MB file) peaked at 5278 MB
+    # (benchmarks/bench_resources.py); a small gather asks the former 2000 MB
+    assert gather_job(2570.0)["mem_mb"] >= 5278 + 200
+    assert gather_job(10.0)["mem_mb"] == 2000 and gather_job(500.0)["mem_mb"] == 3000
 
 
 def test_a_dynamics_job_asks_for_every_record_it_holds_and_a_map_job_for_its_grid():
