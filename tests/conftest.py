@@ -91,8 +91,11 @@ def _start_background_compilation() -> None:
         def wait(process=process, part=part, start=time.perf_counter()):
             _, error = process.communicate()
             seconds = time.perf_counter() - start
-            (directory / f"{part}.tmp").write_text(f"{process.returncode} {seconds:.1f}\n{error[-2000:]}")
-            os.replace(directory / f"{part}.tmp", directory / f"{part}.done")
+            try:  # (the session may have ended and removed the directory)
+                (directory / f"{part}.tmp").write_text(f"{process.returncode} {seconds:.1f}\n{error[-2000:]}")
+                os.replace(directory / f"{part}.tmp", directory / f"{part}.done")
+            except OSError:
+                pass
 
         threading.Thread(target=wait, daemon=True, name=f"warm-up-{part}").start()
 
@@ -122,6 +125,12 @@ def pytest_unconfigure(config):
     for process in _COMPILING:
         if process.poll() is None:
             process.kill()
+    if _COMPILING:  # the process that started them made the directory
+        import shutil
+
+        for process in _COMPILING:
+            process.wait()
+        shutil.rmtree(os.environ.pop(_BACKGROUND, ""), ignore_errors=True)
 
 
 def pytest_configure(config):
