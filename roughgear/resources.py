@@ -246,10 +246,11 @@ def plan_estimate(study: Any) -> dict[str, float]:
     ``jobs``, ``cpu_seconds`` and, per family, ``jobs_<family>``.
 
     The per-job seconds are those the runtime requests start from, with their margins (the
-    start-up, the step time): for the test profile the estimate is 504 s against the 300 s
-    its 133 jobs took on the project's 2-core machine (1.7 x); the counts are the plan's
-    (133 and 306 jobs for the test profile and the default study, as ``snakemake -n`` plans
-    them besides its ``all`` job; tests/workflow/test_resources.py).
+    start-up, the step time): for the test profile the estimate is 429 s against the 348 s
+    its 117 jobs took on the project's 2-core machine beside the unit tests (1.2 x; with a
+    fifth model, 504 s against 300 s alone, 1.7 x); the counts are the plan's (117 and 306
+    jobs for the test profile and the default study, as ``snakemake -n`` plans them besides
+    its ``all`` job; tests/workflow/test_resources.py).
     """
     from roughgear import config as cfg
     from roughgear.sensitivity import batch_count

@@ -568,10 +568,9 @@ def test_the_robustness_variations_are_their_base_with_one_value_changed():
     raw = read_config_file("config/test/config.yaml")
     raw["robustness"] = {"mesh_damping_ratio": [0.03, 0.05], "deviation_fraction": [1.0]}
     study = resolve_study(raw, validate_config(raw), validate_config)
-    # every model with deviations: complete_deviations, complete_relief, complete_face
+    # every model with deviations: complete_deviations, complete_face
     assert sorted(study.variations) == ["complete_deviations_damping003", "complete_deviations_share100",
-                                        "complete_face_damping003", "complete_face_share100",
-                                        "complete_relief_damping003", "complete_relief_share100"]
+                                        "complete_face_damping003", "complete_face_share100"]
     assert not set(study.variations) & set(study.precedence)  # not run by default
     damped = study.model_config("complete_deviations_damping003")
     base = study.model_config("complete_deviations")
@@ -606,7 +605,8 @@ def test_a_rechecked_variation_is_the_config_a_full_validation_gives():
     raw["robustness"] = {"mesh_damping_ratio": [0.03, 0.10], "deviation_fraction": [0.25, 1.0]}
     fast = resolve_study(raw, validate_config(raw), validate_config, recheck_config)
     full = resolve_study(raw, validate_config(raw), validate_config)
-    assert sorted(fast.variations) == sorted(full.variations) and len(fast.variations) == 12
+    # two models with deviations x (two dampings + two shares)
+    assert sorted(fast.variations) == sorted(full.variations) and len(fast.variations) == 8
     for name in fast.variations:
         config = dict(fast.model_config(name))
         assert config == dict(full.model_config(name)), name

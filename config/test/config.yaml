@@ -12,8 +12,10 @@ surfaces:
   grade6: {fractal_dimension: 2.5068, fractal_roughness: 8.2493e-10, Ra_measured: 4.059e-7, accuracy_grade: 6}
   grade7: {fractal_dimension: 2.4516, fractal_roughness: 2.9945e-10, Ra_measured: 5.111e-7, accuracy_grade: 7}
 
-# the default's models, the complete ones on two grades and one seed, without maps
-# (tests/test_chain.py runs their maps in-process)
+# the default's models but complete_relief (complete_face is it across the face width, so
+# its relief and extended contact run here too; tests/test_mesh_modification.py and
+# tests/dynamics/test_extended_contact_dynamics.py test the relief alone), the complete ones
+# on two grades and one seed, without maps (tests/test_chain.py runs their maps in-process)
 models:
   paper: {}
   complete:
@@ -27,13 +29,12 @@ models:
   complete_deviations:
     extends: complete
     deviations: {enabled: true}
-  complete_relief:
-    extends: complete_deviations
-    mesh: {profile_modification: {driving: {tip_relief: design}, driven: {tip_relief: design}}}
-    dynamics: {extended_contact: true}
   complete_face:
-    extends: complete_relief
-    mesh: {face_lead: {misalignment: null}}
+    extends: complete_deviations
+    mesh:
+      profile_modification: {driving: {tip_relief: design}, driven: {tip_relief: design}}
+      face_lead: {misalignment: null}
+    dynamics: {extended_contact: true}
 
 validation:
   table2_realisations: 10

@@ -251,7 +251,7 @@ def test_changing_one_operating_point_reruns_only_what_depends_on_it(completed_r
     assert planned, "a torque change must rerun something"
     # each model's op2 dynamics (one job per operating point runs every realisation), the
     # quasi-static tables (they list the torques), and the gathers and figures that read them
-    models = ("paper", "complete", "complete_deviations", "complete_relief", "complete_face")
+    models = ("paper", "complete", "complete_deviations", "complete_face")
     # (the face-load and transmission-error checks list the operating points too)
     allowed = tuple(f"{RUN}/{m}/{part}" for m in models
                     for part in ("dynamics/", "mesh/grade", "figures/", "validation/face_load.nc",
@@ -341,12 +341,12 @@ def test_result_database_holds_every_table_and_answers_queries(completed_run):
     counts = results.query("select model, contact_model, count(*) as n from contact group by model, contact_model",
                            database)
     assert set(counts["contact_model"]) == {"proposed", "traditional"}
-    models = {"paper", "complete", "complete_deviations", "complete_relief", "complete_face"}
+    models = {"paper", "complete", "complete_deviations", "complete_face"}
     assert set(counts["model"]) == models
     assert set(results.read("dynamics", database)["model"]) == models
     # the study's answer: every model's rows, one model selected by a filter
-    change = results.read("grade_change", database, model="complete_relief", metric="rms_acceleration")
-    assert set(change["model"]) == {"complete_relief"} and len(change) == len(config["operating_points"])
+    change = results.read("grade_change", database, model="complete_face", metric="rms_acceleration")
+    assert set(change["model"]) == {"complete_face"} and len(change) == len(config["operating_points"])
     assert set(results.read("dynamic_factor", database)["model"]) == models
     assert len(results.read("maps", database)) > 0
     assert set(results.read("validation", database)["check_name"]) == {"table2", "contact_specimens"}
