@@ -236,8 +236,9 @@ def static_te_cycle_figure(models: Mapping[str, Mapping[str, xr.Dataset]], path:
     loaded static TE of the model's perfect or modified involute (with tip relief and the
     face lead where the model has them; the per-tooth ISO 1328-1 deviations are in each
     relief model's ``loaded_transmission_error.png``). One column per grade, the reference
-    model ``first`` solid with smooth Hertz dotted, the other models dash-dot and dashed;
-    each line's label gives its peak-to-peak over the cycle.
+    model ``first`` solid with smooth Hertz dotted, the other models in the line styles of
+    Figs. 16-17 but the dotted one (:data:`_MODEL_STYLES`); each line's label gives its
+    peak-to-peak over the cycle.
 
     Parameters
     ----------
@@ -250,7 +251,9 @@ def static_te_cycle_figure(models: Mapping[str, Mapping[str, xr.Dataset]], path:
     """
     grades = list(dict.fromkeys(grade for tables in models.values() for grade in tables))
     fig, axes = plt.subplots(1, len(grades), figsize=(5.2 * len(grades), 4.4), squeeze=False, sharey=True)
-    styles = ("-", "-.", (0, (5, 1, 1, 1, 1, 1)), (0, (3, 1)), (0, (1, 1)), (0, (6, 2)))
+    # the reference model solid, the others in the styles of Figs. 16-17 but the dotted one,
+    # which is smooth Hertz's here
+    styles = ("-", *(style for style in _MODEL_STYLES if style != ":"))
     for column, grade in enumerate(grades):
         ax = axes[0, column]
         reference = models.get(first, {}).get(grade)
@@ -645,6 +648,12 @@ def bem_contact_figure(pairs: Mapping[str, tuple[xr.Dataset, xr.Dataset]], path:
     _save(fig, path)
 
 
+def _point_labels(points: Sequence[str], torques: Any, speeds: Any) -> list[str]:
+    """Tick labels of operating points with their torque and speed (a torque sweep and a speed
+    sweep share an axis: the label says which is which)."""
+    return [f"{p}\n{t:.0f} N m\n{v:.0f} rpm" for p, t, v in zip(points, torques, speeds)]
+
+
 def grade_effect_figure(effect: pd.DataFrame, change: pd.DataFrame, path: str | Path) -> None:
     """The grade effect: RMS and peak-to-peak per grade, operating point and model.
 
@@ -678,11 +687,8 @@ def grade_effect_figure(effect: pd.DataFrame, change: pd.DataFrame, path: str | 
             for xi, (_, r) in zip(x, moved.iterrows()):
                 text = f"{100 * r['relative_change']:+.0f} %" + ("" if r["resolved"] else " n.r.")
                 ax.text(xi, top * 1.04, text, ha="center", fontsize=7)
-            # the operating point with its torque and speed (a torque sweep and a speed sweep
-            # share the axis: the label says which is which)
             first = data.drop_duplicates("operating_point").set_index("operating_point").reindex(points)
-            ax.set_xticks(x, [f"{p}\n{t:.0f} N m\n{v:.0f} rpm" for p, t, v in
-                              zip(points, first["torque_Nm"], first["speed_rpm"])], fontsize=7)
+            ax.set_xticks(x, _point_labels(points, first["torque_Nm"], first["speed_rpm"]), fontsize=7)
             ax.set_ylim(0, top * 1.15)
             ax.grid(True, axis="y", alpha=0.3)
             if col == 0:
@@ -743,8 +749,7 @@ def grade_split_figure(change: pd.DataFrame, path: str | Path) -> None:
                             "total": f"total ({model})"}[kind]
                 ax.bar(x + (i - 1) * 0.27, mean, 0.25, yerr=err, capsize=2, color=colour, label=label_of)
             ax.axhline(0.0, color="k", linewidth=0.6)
-            ax.set_xticks(x, [f"{p}\n{t:.0f} N m\n{v:.0f} rpm" for p, t, v in
-                              zip(points, rows["torque_Nm"], rows["speed_rpm"])], fontsize=7)
+            ax.set_xticks(x, _point_labels(points, rows["torque_Nm"], rows["speed_rpm"]), fontsize=7)
             ax.grid(True, axis="y", alpha=0.3)
             if col == 0:
                 ax.set_ylabel(label)
@@ -786,9 +791,7 @@ def dynamic_factor_figure(table: pd.DataFrame, path: str | Path) -> None:
             err = np.vstack([one["dynamic_factor"] - one["ci_low"], one["ci_high"] - one["dynamic_factor"]])
             ax.errorbar(x - 0.4 + (i + 1.5) * width, one["dynamic_factor"], yerr=np.nan_to_num(err),
                         fmt="o", capsize=2, label=model)
-        labels = [f"{p}\n{t:.0f} N m\n{s:.0f} rpm" for p, t, s in
-                  zip(points, first["torque_Nm"], first["speed_rpm"])]
-        ax.set_xticks(x, labels, fontsize=7)
+        ax.set_xticks(x, _point_labels(points, first["torque_Nm"], first["speed_rpm"]), fontsize=7)
         ax.axhline(1.0, color="0.6", lw=0.8)
         ax.set_ylim(0.9, top * 1.08)
         ax.grid(True, axis="y", alpha=0.3)
@@ -840,8 +843,7 @@ def robustness_figure(settings: pd.DataFrame, verdict: pd.DataFrame, path: str |
                 "\nsize holds" if r["size_holds"] else "")
             ax.text(xi, top * 1.08 + 2, text, ha="center", fontsize=7)
         first = data.drop_duplicates("operating_point").set_index("operating_point").reindex(points)
-        ax.set_xticks(x, [f"{p}\n{t:.0f} N m\n{s:.0f} rpm" for p, t, s in
-                          zip(points, first["torque_Nm"], first["speed_rpm"])], fontsize=7)
+        ax.set_xticks(x, _point_labels(points, first["torque_Nm"], first["speed_rpm"]), fontsize=7)
         ax.axhline(0.0, color="0.5", lw=0.8)
         ax.set_ylim(top=top * 1.25 + 8)
         ax.set_ylabel("RMS change, finest to coarsest grade (%)")

@@ -192,13 +192,13 @@ class ContactReach:
 def _science_digest() -> str:
     """A digest of the package's sources: a cached limit is one of the code that made it
     (each file's SHA-256 as the code stamps read it, :mod:`roughgear.sources`)."""
-    from roughgear.sources import _file_digest
+    from roughgear.sources import file_digest
 
     package = Path(__file__).resolve().parent
     digest = hashlib.sha256()
     for path in sorted(package.rglob("*.py")):
         info = path.stat()
-        digest.update(f"{path.relative_to(package)} {_file_digest(str(path), info.st_mtime_ns, info.st_size)}\n".encode())
+        digest.update(f"{path.relative_to(package)} {file_digest(str(path), info.st_mtime_ns, info.st_size)}\n".encode())
     return digest.hexdigest()[:16]
 
 

@@ -27,7 +27,8 @@ import os
 from collections.abc import Iterable
 from pathlib import Path
 
-__all__ = ["CodeStamps", "code_stamp", "imported_modules", "module_closure", "module_file", "script_sources"]
+__all__ = ["CodeStamps", "code_stamp", "file_digest", "imported_modules", "module_closure", "module_file",
+           "script_sources"]
 
 PACKAGE = "roughgear"
 
@@ -165,8 +166,9 @@ def script_sources(script: str | Path, root: str | Path) -> list[str]:
 
 
 @functools.cache
-def _file_digest(path: str, mtime_ns: int, size: int) -> str:
-    # one read per file state and process (the scripts' closures share most modules)
+def file_digest(path: str, mtime_ns: int, size: int) -> str:
+    """The SHA-256 of the file at ``path``, read once per file state (``mtime_ns``, ``size``)
+    and process: the scripts' closures share most modules."""
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
@@ -243,7 +245,7 @@ class CodeStamps:
             text = entry["text"]
         else:
             sources = [own, *script_sources(script, root)]
-            text = "".join(f"{_file_digest(str(root / name), st.st_mtime_ns, st.st_size)}  {name}\n"
+            text = "".join(f"{file_digest(str(root / name), st.st_mtime_ns, st.st_size)}  {name}\n"
                            for name, st in ((name, (root / name).stat()) for name in sources))
             self._remember(own, state, text)
         path = self.directory / f"{Path(script).stem}.txt"
@@ -252,13 +254,9 @@ class CodeStamps:
                 return str(path)
         except FileNotFoundError:
             pass
-        path.parent.mkdir(parents=True, exist_ok=True)
-        temporary = path.with_name(f"{path.name}.{os.getpid()}.tmp")
-        temporary.write_text(text, encoding="utf-8")
         newest = max(((root / line.split("  ", 1)[1]).stat().st_mtime_ns for line in text.splitlines()),
                      default=0)
-        os.utime(temporary, ns=(newest, newest))
-        os.replace(temporary, path)  # atomic: a parallel parse sees the old stamp or the new one
+        _write_atomically(path, text, mtime_ns=newest)
         return str(path)
 
     def _state(self, own: str) -> str:
@@ -293,7 +291,15 @@ class CodeStamps:
         index or the new one; the last writer wins, and a lost entry is computed again)."""
         index = self._read_index()
         index[own] = {"state": state, "text": text}
-        self.directory.mkdir(parents=True, exist_ok=True)
-        temporary = self.directory / f"{INDEX}.{os.getpid()}.tmp"
-        temporary.write_text(json.dumps(index, sort_keys=True), encoding="utf-8")
-        os.replace(temporary, self.directory / INDEX)
+        _write_atomically(self.directory / INDEX, json.dumps(index, sort_keys=True))
+
+
+def _write_atomically(path: Path, text: str, mtime_ns: int | None = None) -> None:
+    """Write ``text`` to ``path`` through a temporary file and a rename, so that a parallel
+    parse reads the old file or the new one (with ``mtime_ns``, the file's modification time)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    temporary = path.with_name(f"{path.name}.{os.getpid()}.tmp")
+    temporary.write_text(text, encoding="utf-8")
+    if mtime_ns is not None:
+        os.utime(temporary, ns=(mtime_ns, mtime_ns))
+    os.replace(temporary, path)
