@@ -20,6 +20,12 @@ The fast path is the best of 5 runs in one process, as the dynamics, map and Sob
 run several each; the first two or three runs of a process also pay page faults for their
 output arrays (measured 500-1000 faults and 10.4-11.6 ms for the first two, against 1 fault
 and 9.2 ms once the allocator keeps the block; benchmarks/full_reproduction.md, "2026-12-24").
+Per-tooth face laws (the helix model): the same second with the grade-6 pitch and profile
+deviations of a hunting period, once with one pair law for every tooth pair and once with
+each pair reading one of 64 class laws of its 55 face slices' gaps (a grade-6 helix draw,
+share 0.5; roughgear.face_laws); the kernel's time per simulated second of both, in the same
+run, and the forming of the 64 laws (compiled, roughgear._face_compiled) against the dense
+matrix product of the interpolation weights it replaced.
 Run: python benchmarks/bench_dynamics.py
 """
 
@@ -84,6 +90,80 @@ def baseline(system: GearSystem, result) -> tuple[float, float]:
     return rms(acc[:, 0]), rms(acc[:, 1])
 
 
+def dense_class_laws(deflection: np.ndarray, force: np.ndarray, shapes: np.ndarray) -> np.ndarray:
+    """The plain baseline of the face laws' forming: (1/N) sum_i F(s, d - Q_ki) as one dense
+    matrix product F [M_1 ... M_K] with the linear-interpolation weights (the numpy code
+    before the compiled walk)."""
+    n_d = deflection.size
+    k, n = shapes.shape
+    x = deflection[None, None, :] - shapes[:, :, None]
+    inside = x > 0.0
+    idx = np.clip(np.searchsorted(deflection, x, side="right") - 1, 0, n_d - 2)
+    w = np.where(inside, (x - deflection[idx]) / (deflection[idx + 1] - deflection[idx]), 0.0)
+    exact = inside & (x == deflection[idx])
+    column = np.broadcast_to(np.arange(n_d)[None, None, :] + (np.arange(k) * n_d)[:, None, None], x.shape)
+    share = np.where(inside, 1.0 / n, 0.0)
+    rows = np.concatenate([idx[inside], idx[inside & ~exact] + 1])
+    cols = np.concatenate([column[inside], column[inside & ~exact]])
+    weights = np.concatenate([np.where(exact, share, share * (1.0 - w))[inside], (share * w)[inside & ~exact]])
+    matrix = np.bincount(rows * (k * n_d) + cols, weights=weights, minlength=n_d * k * n_d).reshape(n_d, k * n_d)
+    laws = (force @ matrix).reshape(force.shape[0], k, n_d).transpose(1, 0, 2)
+    return np.ascontiguousarray(laws)
+
+
+def face_law_case(system: GearSystem) -> None:
+    """The kernel with and without per-tooth face laws, and the laws' forming (docstring)."""
+    from roughgear.dynamics.deviations import pair_separation
+    from roughgear.face_laws import face_laws, helix_gaps
+    from roughgear.gear.face_load import slice_centres
+    from roughgear.gear.iso1328 import draw_deviations, flank_tolerances, pair_helix
+    from roughgear.separation import with_face_laws
+
+    from dataclasses import replace
+
+    from roughgear.dynamics import PairForceTable
+
+    # the linear law tabulated on the mesh stage's grid (0, then 399 geometric nodes, as the
+    # default study's tables): the face laws have as many nodes as the tables they come from
+    base = system.pair_force
+    grid = np.concatenate([[0.0], np.geomspace(8.6e-8, 8e-5, 399)])
+    table = PairForceTable(position=base.position, deflection=grid,
+                           force=base.force[:, -1:] / base.deflection[-1] * grid[None, :])
+    system = replace(system, pair_force=table)
+    geometry = system.geometry
+    rng = np.random.default_rng(5)
+    teeth = (geometry.driving.teeth, geometry.driven.teeth)
+    drawn = [draw_deviations(rng, z, flank_tolerances(z * 4e-3, 4e-3, 35e-3, 6), fraction=0.5) for z in teeth]
+    plain = pair_separation(geometry, *drawn)
+    helix = pair_helix(*teeth, 4e-3, 35e-3, 6, 0.5, 0, 0)
+    gaps = helix_gaps(geometry, *helix, slice_centres(geometry.pair.face_width, 55))
+    laws = face_laws(table.deflection, table.force, gaps, 64)
+    face = with_face_laws(plain, laws)
+    shapes = laws.shape
+
+    def run(separation):
+        return simulate(system, SPEED_RPM, mesh_periods_discard=DISCARD, mesh_periods_record=RECORD,
+                        output_rate=RATE, separation=separation)
+
+    for separation in (plain, face):
+        run(separation)  # compile, fault in
+    simulated = (DISCARD + RECORD) / run(plain).mesh_frequency
+    t_plain = best_time(lambda: run(plain), repeat=5)
+    t_face = best_time(lambda: run(face), repeat=5)
+    print(f"kernel with the deviations of a hunting period: one pair law {t_plain / simulated * 1e3:.1f} ms, "
+          f"64 face-class laws {t_face / simulated * 1e3:.1f} ms per simulated s "
+          f"({t_face / t_plain:.2f}x; table {table.force.shape} -> {laws.stacked_force.shape}, "
+          f"gap error {laws.gap_error * 1e6:.2f} um)")
+    d, force = table.deflection, np.asarray(table.force)
+    compiled_laws = face_laws(d, force, gaps, 64).force
+    dense = dense_class_laws(d, force, shapes)
+    assert np.abs(compiled_laws - dense).max() <= 1e-14 * np.abs(dense).max()
+    fast = best_time(lambda: face_laws(d, force, gaps, 64).stacked_tangent(d), repeat=5)
+    slow = best_time(lambda: np.gradient(dense_class_laws(d, force, shapes), d, axis=-1), repeat=3)
+    report("face laws, 64 classes x 55 slices", fast, slow,
+           f"(classes, laws and tangents; baseline: the dense product and numpy.gradient; table {force.shape})")
+
+
 def main() -> None:
     system = build_system()
     result = compiled(system)  # compile (or load the cache) before timing
@@ -102,6 +182,7 @@ def main() -> None:
           f"rel. diff {rms_slow[0] / rms_fast[0] - 1:+.2e}")
     print(f"RMS ydd_p  compiled {rms_fast[1]:.4f} m/s^2   solve_ivp {rms_slow[1]:.4f} m/s^2   "
           f"rel. diff {rms_slow[1] / rms_fast[1] - 1:+.2e}")
+    face_law_case(system)
 
 
 if __name__ == "__main__":

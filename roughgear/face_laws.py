@@ -87,11 +87,20 @@ class FaceLaws:
 
     def stacked_tangent(self, deflection: NDArray[np.float64]) -> NDArray[np.float64]:
         """dF_k/d delta of every class, stacked as :attr:`stacked_force`, as the pair force
-        table takes it (:func:`roughgear.dynamics.tables.nodal_tangent`)."""
+        table takes it: :func:`roughgear.dynamics.tables.nodal_tangent` (numpy.gradient), by
+        its compiled twin :func:`roughgear._face_compiled.gradient_rows` (the same bits, a
+        tenth of the time on K n_s rows)."""
+        from roughgear._face_compiled import gradient_coefficients, gradient_rows
         from roughgear.dynamics.tables import nodal_tangent
 
-        tangent = nodal_tangent(self.force, np.asarray(deflection, dtype=np.float64))
-        return tangent.reshape(-1, tangent.shape[-1])
+        d = np.asarray(deflection, dtype=np.float64)
+        rows = self.stacked_force
+        if d.size < 3:  # numpy.gradient's first-order ends
+            return nodal_tangent(rows, d)
+        a, b, c, step = gradient_coefficients(d)
+        tangent = np.empty_like(rows)
+        gradient_rows(np.ascontiguousarray(rows), a, b, c, step, tangent)
+        return tangent
 
     @property
     def row_offset(self) -> NDArray[np.int64]:
@@ -129,29 +138,22 @@ def _shifted_means(deflection: NDArray[np.float64], force: NDArray[np.float64],
     """(1/N) sum_i F(s, d - Q_ki) on the deflection grid for every row Q_k of ``shapes``
     (K, N) at once, (K, n_s, n_d): linear in d between the nodes, 0 at and below 0.
 
-    Each law is linear in the table: F_k = F M_k with M_k[a, j] the weight the mean puts on
-    node a of the uniform law at node j (the linear interpolation of each slice's shifted
-    deflection d_j - Q_ki, 1/N each), so all K laws are one matrix product F [M_1 ... M_K]
-    (64 classes of the default grids in 0.43 s,
-    where a gather per slice took 0.9 s; the same laws to 1e-15). A class whose gaps are all
-    0 (a uniform face) takes the table itself, bit for bit.
+    Formed by the compiled walk of :func:`roughgear._face_compiled.shifted_means` (each
+    slice's node cell found by walking down the grid, the slices' weights on a node summed
+    before the node's row is added once): 64 classes of the default grids in 0.05 s, where
+    the dense matrix product with the interpolation weights took 0.16 s. A class whose gaps
+    are all 0 (a uniform face) takes the table itself, bit for bit.
     """
-    n_d = deflection.size
-    k, n = shapes.shape
-    x = deflection[None, None, :] - shapes[:, :, None]                      # (K, N, n_d)
-    inside = x > 0.0
-    idx = np.clip(np.searchsorted(deflection, x, side="right") - 1, 0, n_d - 2)
-    w = np.where(inside, (x - deflection[idx]) / (deflection[idx + 1] - deflection[idx]), 0.0)
-    exact = inside & (x == deflection[idx])  # at a node: all weight on it (no 0 x neighbour)
-    column = np.broadcast_to(np.arange(n_d)[None, None, :] + (np.arange(k) * n_d)[:, None, None], x.shape)
-    share = np.where(inside, 1.0 / n, 0.0)
-    rows = np.concatenate([idx[inside], idx[inside & ~exact] + 1])
-    cols = np.concatenate([column[inside], column[inside & ~exact]])
-    weights = np.concatenate([np.where(exact, share, share * (1.0 - w))[inside], (share * w)[inside & ~exact]])
-    matrix = np.bincount(rows * (k * n_d) + cols, weights=weights, minlength=n_d * k * n_d).reshape(n_d, k * n_d)
-    laws = np.asarray(force, dtype=np.float64) @ matrix                    # (n_s, K n_d)
-    laws = np.ascontiguousarray(laws.reshape(force.shape[0], k, n_d).transpose(1, 0, 2))
-    laws[~shapes.any(axis=1)] = force  # a uniform face (every gap 0) is the law itself, bit for bit
+    from roughgear._face_compiled import shifted_means
+
+    q = np.array(shapes, dtype=np.float64)  # copies: writable arrays, one compiled signature
+    if q.ndim != 2 or np.any(q < 0.0) or np.any(np.diff(q, axis=1) < 0.0):
+        raise ValueError("shapes must be (classes, slices) gaps sorted ascending from 0 [m]")
+    f = np.asarray(force, dtype=np.float64)
+    laws = np.empty((q.shape[0],) + f.shape)
+    shifted_means(np.array(deflection, dtype=np.float64), np.ascontiguousarray(f.T), q,
+                  np.zeros(deflection.size), np.empty(2 * q.shape[1], dtype=np.int64), np.empty(f.shape[0]), laws)
+    laws[~q.any(axis=1)] = f  # a uniform face (every gap 0) is the law itself, bit for bit
     return laws
 
 

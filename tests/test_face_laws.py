@@ -67,6 +67,60 @@ def test_fewer_classes_than_shapes_bound_every_slice_gap_by_the_reported_error()
     assert finer.gap_error < laws.gap_error and finer.gap_rms < laws.gap_rms
 
 
+def _interpolated_means(d, force, shapes):
+    """(1/N) sum_i F(s, d - Q_ki) by one numpy.interp per position and slice (0 below 0)."""
+    out = np.zeros((shapes.shape[0],) + force.shape)
+    for k, q in enumerate(shapes):
+        for row in range(force.shape[0]):
+            for gap in q:
+                x = d - gap
+                out[k, row] += np.where(x > 0.0, np.interp(x, d, force[row]), 0.0)
+        out[k] /= q.size
+    return out
+
+
+def test_the_compiled_forming_of_the_class_laws_is_a_mean_of_interpolated_slices():
+    """Off-grid gaps on a non-uniform grid, gaps that land on nodes, gaps beyond the grid,
+    one gap at 0 and a uniform class: the compiled walk (roughgear._face_compiled) against
+    numpy.interp per slice, to 1e-15 of the largest force; the uniform class is the table."""
+    from roughgear.face_laws import _shifted_means
+
+    rng = np.random.default_rng(11)
+    d = np.concatenate([[0.0], np.geomspace(5e-8, 4e-5, 120)])
+    force = np.geomspace(2e12, 4e12, 9)[:, None] * d[None, :] ** 1.5
+    shapes = np.sort(rng.uniform(0.0, 3e-5, (6, 13)), axis=1)
+    shapes[:, 0] = 0.0
+    shapes[1, 4:7] = d[[30, 31, 60]]      # x = d_j - Q on a node for many j
+    shapes[2, -1] = 5e-5                 # a slice never in contact on this grid
+    shapes[3] = 0.0                      # a uniform face
+    shapes = np.sort(shapes, axis=1)
+    got = _shifted_means(d, force, shapes)
+    expected = _interpolated_means(d, force, shapes)
+    np.testing.assert_allclose(got, expected, rtol=0.0, atol=1e-15 * force.max())
+    np.testing.assert_array_equal(got[3], force)
+    with pytest.raises(ValueError, match="sorted ascending"):
+        _shifted_means(d, force, shapes[:, ::-1])
+
+
+@pytest.mark.parametrize("grid", ["geometric", "uniform", "three nodes"])
+def test_the_compiled_tangent_is_numpys_gradient_bit_for_bit(grid):
+    """FaceLaws.stacked_tangent's kernel evaluates numpy.gradient's expressions (second order
+    inside and at both ends, numpy's own uniform-grid branch): the same bits."""
+    from roughgear._face_compiled import gradient_coefficients, gradient_rows
+
+    rng = np.random.default_rng(12)
+    x = {"geometric": np.concatenate([[0.0], np.geomspace(1e-8, 1e-4, 299)]),
+         "uniform": np.arange(64) * 0.25e-6, "three nodes": np.array([0.0, 1e-6, 3e-6])}[grid]
+    rows = rng.normal(size=(50, x.size)) * 1e4
+    a, b, c, step = gradient_coefficients(x)
+    got = np.empty_like(rows)
+    gradient_rows(rows, a, b, c, step, got)
+    np.testing.assert_array_equal(got, np.gradient(rows, x, axis=-1, edge_order=2))
+    laws = face_laws(x, np.abs(rows[:7]).cumsum(axis=1), rng.uniform(0.0, 1e-6, (5, 4)), classes=3)
+    np.testing.assert_array_equal(laws.stacked_tangent(x),
+                                  np.gradient(laws.stacked_force, x, axis=-1, edge_order=2))
+
+
 def test_the_helix_draw_keeps_each_part_and_the_total_within_its_share():
     tolerances = flank_tolerances(0.105, 3e-3, 0.035, 7)
     helix = draw_helix(np.random.default_rng(0), 400, tolerances, fraction=0.6)

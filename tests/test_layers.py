@@ -17,7 +17,8 @@ PACKAGE = ROOT / "roughgear"
 
 SCIENCE = ["surface", "asperity", "contact", "gear", "mesh", "mesh_slice", "mesh_pair", "mesh_face", "separation",
            "loadsharing", "dynamics",
-           "interpolate", "checks", "lubrication"]
+           "interpolate", "checks", "lubrication", "face_laws", "_face_compiled", "_mesh_compiled",
+           "_catalogue_compiled"]
 # what the science may not import: the codecs, the chain, the config and workflow helpers
 ABOVE_SCIENCE = ("roughgear.stages", "roughgear.chain", "roughgear.config", "roughgear.slices",
                  "roughgear.sources", "roughgear.database", "roughgear.results",
