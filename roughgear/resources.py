@@ -178,10 +178,10 @@ def hunting_static(config: Mapping[str, Any], geometry: Any) -> tuple[float, flo
     # the extended contact adds the pair before A and the one beyond E
     candidates = candidate_pairs(geometry) + (2 if config["dynamics"].get("extended_contact") else 0)
     elements = rows * int(config["deviations"]["static_samples_per_period"]) * candidates
-    # per-tooth helix deviations: the classes' laws, force and tangent on the mesh table grid,
-    # and the matrix that forms them (deflections^2 per class; roughgear.face_laws)
+    # per-tooth helix deviations: the classes' laws, force and tangent on the mesh table grid
+    # (formed in place: roughgear._face_compiled)
     n_d, classes = int(config["mesh"]["deflections"]), int(config["deviations"]["face_classes"])
-    faces = (8.0 * classes * n_d * (2 * int(config["mesh"]["positions"]) + n_d)
+    faces = (8.0 * classes * n_d * 2 * int(config["mesh"]["positions"])
              if deviations and config["deviations"].get("helix") else 0.0)
     return (elements * _BYTES_PER_STATIC_CANDIDATE + separation_bytes(config, geometry) + faces,
             _HUNTING_RUN_SECONDS + elements * _SECONDS_PER_STATIC_CANDIDATE)

@@ -47,7 +47,7 @@ def warm_up_part(part: str) -> None:
     linear-law system through the public API, so every kernel ``simulate`` uses gets
     compiled with the argument types the tests give it. ``"contact"``: the kernels of the
     asperity catalogue and the contact sweep, which every chain job (map part, sensitivity
-    batch) of the session's workflow run loads.
+    batch) of the session's workflow run loads, and the face laws' forming (a helix model).
     """
     import numpy as np
 
@@ -74,6 +74,12 @@ def warm_up_part(part: str) -> None:
         catalogue = build_catalogue(bumps, 1e-6, engine="compiled")
         proposed_curve(catalogue, Material.from_bodies(210e9, 0.3, 210e9, 0.3, 1e9),
                        approach_levels(float(catalogue.height[0]), 5), engine="compiled")
+        # the face laws of a helix model (its dynamics and loaded-TE jobs)
+        from roughgear.face_laws import face_laws
+
+        grid = np.concatenate([[0.0], np.geomspace(1e-8, 1e-5, 9)])
+        laws = face_laws(grid, np.outer(np.ones(3), grid), np.linspace(0.0, 2e-6, 12).reshape(3, 4), 2)
+        laws.stacked_tangent(grid)
     else:
         raise ValueError(f"part {part!r}; allowed: {', '.join(PARTS)}")
 

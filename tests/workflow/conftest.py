@@ -42,9 +42,19 @@ def copy_project(target: Path) -> Path:
     return target
 
 
+def copy_env(workdir: Path) -> dict[str, str]:
+    """The environment of a Snakemake run in the copy ``workdir``: the package imported from
+    the copy, and its bytecode written there. A copy starts without bytecode; where the host
+    sets ``PYTHONDONTWRITEBYTECODE`` (this project's CI machines do) every job of a run
+    would compile the package's modules again (0.15 s of a dynamics job's 0.9 s of imports)."""
+    env = dict(os.environ, PYTHONPATH=str(workdir))
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
+    return env
+
+
 def snakemake(workdir: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
     """Run ``python -m snakemake`` in ``workdir``; the package is imported from the copy."""
-    env = dict(os.environ, PYTHONPATH=str(workdir))
+    env = copy_env(workdir)
     result = subprocess.run(
         [sys.executable, "-m", "snakemake", *args], cwd=workdir, env=env,
         capture_output=True, text=True, timeout=900,
@@ -85,7 +95,7 @@ def _run_killed_then_resumed(workdir: Path, started: list[subprocess.Popen] | No
     way (three contact curves written), then do what the README tells a user after a
     killed run: release Snakemake's lock and run again, to the end. Each process started is
     appended to ``started`` (so that an aborted test session can stop it)."""
-    env = dict(os.environ, PYTHONPATH=str(workdir))
+    env = copy_env(workdir)
     started = [] if started is None else started
 
     def start(*args: str, **kwargs) -> subprocess.Popen:
