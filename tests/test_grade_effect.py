@@ -86,13 +86,13 @@ def test_the_split_gives_the_roughness_and_the_deviations_their_parts(summaries)
 
 
 def test_the_figure_draws_one_seed_without_intervals(summaries, tmp_path):
-    from roughgear import plotting
+    from roughgear import plotting_validation
 
     one = {name: ds.isel(seed=[0]) for name, ds in summaries.items()}
     effect, change = grade_effect_job(one, SURFACES, [["complete", "complete_deviations"]],
                                       harmonics=2, conf_level=0.95)
     assert effect["ci_low"].isna().all() and not change["resolved"].any()
-    plotting.grade_effect_figure(effect, change, tmp_path / "grade_effect.png")
+    plotting_validation.grade_effect_figure(effect, change, tmp_path / "grade_effect.png")
     assert (tmp_path / "grade_effect.png").read_bytes()[:4] == b"\x89PNG"
 
 
@@ -100,15 +100,15 @@ def test_the_split_figure_draws_each_part_as_the_table_gives_it(summaries, tmp_p
     """grade_split.png: per operating point the roughness part, the deviations' part and the
     total of grade_change.csv, in that order, the total with its seed interval; a study
     without a split model gets the panel that says so."""
-    from roughgear import plotting
+    from roughgear import plotting_validation
 
     effect, change = grade_effect_job(summaries, SURFACES, [["complete", "complete_deviations"]],
                                       harmonics=2, conf_level=0.95)
     assert set(change.loc[change["roughness_part"].notna(), "roughness_model"]) == {"complete"}
     drawn = []
-    real_save = plotting._save
-    monkeypatch.setattr(plotting, "_save", lambda fig, path, **kw: drawn.append(fig) or real_save(fig, path, **kw))
-    plotting.grade_split_figure(change, tmp_path / "grade_split.png")
+    real_save = plotting_validation._save
+    monkeypatch.setattr(plotting_validation, "_save", lambda fig, path, **kw: drawn.append(fig) or real_save(fig, path, **kw))
+    plotting_validation.grade_split_figure(change, tmp_path / "grade_split.png")
     assert (tmp_path / "grade_split.png").read_bytes()[:4] == b"\x89PNG"
     rms = change[(change["model"] == "complete_deviations") & (change["metric"] == "rms_acceleration")]
     ax = drawn[0].axes[0]  # RMS of the one split model
@@ -117,5 +117,5 @@ def test_the_split_figure_draws_each_part_as_the_table_gives_it(summaries, tmp_p
     np.testing.assert_array_equal(heights[1], rms["deviation_part"].to_numpy())
     np.testing.assert_array_equal(heights[2], rms["change"].to_numpy())
     assert len(drawn[0].axes) == 2  # RMS and peak-to-peak of complete_deviations alone
-    plotting.grade_split_figure(change.assign(roughness_part=np.nan), tmp_path / "none.png")
+    plotting_validation.grade_split_figure(change.assign(roughness_part=np.nan), tmp_path / "none.png")
     assert "no split" in drawn[-1].axes[0].texts[0].get_text()

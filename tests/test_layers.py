@@ -22,7 +22,7 @@ SCIENCE = ["surface", "asperity", "contact", "gear", "mesh", "mesh_slice", "mesh
 # what the science may not import: the codecs, the chain, the config and workflow helpers
 ABOVE_SCIENCE = ("roughgear.stages", "roughgear.chain", "roughgear.config", "roughgear.slices",
                  "roughgear.sources", "roughgear.database", "roughgear.results",
-                 "roughgear.plotting")
+                 "roughgear.plotting")  # plotting_microgeometry and plotting_validation too (prefix)
 
 
 def _modules(*prefixes: str) -> list[tuple[str, Path]]:
@@ -69,3 +69,30 @@ def test_the_study_and_config_resolve_without_a_stage_codec(name, path):
     above = {m for m in imported_modules(path, ROOT, name)
              if m.startswith(("roughgear.stages", "roughgear.chain", "roughgear.database", "roughgear.plotting"))}
     assert not above, f"{name} imports {sorted(above)}"
+
+
+#: the declarative catalogue of every variable and file (issue 25's one exception by size)
+_LONG_FILES = {"roughgear/variables.py"}
+#: the compiled RK4 kernel: one loop the compiler sees whole (its helpers are inlined)
+_LONG_FUNCTIONS = {("roughgear/dynamics/integrator/kernel.py", "_run")}
+
+
+def test_no_module_over_700_lines_and_no_function_over_150():
+    """The house's size rule: a module that grows past 700 lines splits where its sections
+    are (plotting -> plotting_microgeometry, plotting_validation), a function past 150 lines
+    hands a step to a helper; the exceptions are named above."""
+    import ast
+
+    long_files, long_functions = [], []
+    for path in sorted([*PACKAGE.rglob("*.py"), *(ROOT / "workflow").rglob("*.py")]):
+        name = path.relative_to(ROOT).as_posix()
+        text = path.read_text(encoding="utf-8")
+        if len(text.splitlines()) > 700 and name not in _LONG_FILES:
+            long_files.append((name, len(text.splitlines())))
+        for node in ast.walk(ast.parse(text)):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                length = node.end_lineno - node.lineno + 1
+                if length > 150 and (name, node.name) not in _LONG_FUNCTIONS:
+                    long_functions.append((name, node.name, length))
+    assert not long_files, long_files
+    assert not long_functions, long_functions

@@ -102,7 +102,7 @@ from __future__ import annotations
 import logging
 import math
 from dataclasses import dataclass, field
-from typing import Literal, get_args
+from typing import Any, Literal, get_args
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -526,6 +526,36 @@ def plan_simulation(
         separation=separation, contact_range=contact_range)
 
 
+def _check_run(status: int, failed: int, raw: Any, *, speed: float, coupling: str, time_step: float,
+               f_max: float, tolerance: float, discarding: bool) -> None:
+    """Refuse a run whose state or outputs are not finite; warn where it did not reach the
+    steady state, lost contact or read beyond the pair force table (:func:`simulate`)."""
+    if status != 0:
+        raise NumericalError(
+            f"simulate: the state became non-finite in mesh period {failed} (speed {speed:g} rpm, "
+            f"step {time_step:.3e} s, f_max {f_max:.4g} Hz, coupling {coupling!r})"
+        )
+    outputs = (raw.acceleration, raw.mesh_force, raw.transmission_error, raw.mesh_stiffness)
+    if not all(np.all(np.isfinite(a)) for a in outputs):
+        raise NumericalError(
+            f"simulate: non-finite output at {speed:g} rpm (coupling {coupling!r})"
+        )
+    if discarding and not raw.steady_state_reached:
+        logger.warning(
+            "simulate: steady-state criterion (%.1e) not met after %d discarded mesh periods at "
+            "%g rpm", tolerance, raw.periods_discarded, speed,
+        )
+    if raw.contact_loss_steps:
+        logger.warning(
+            "simulate: contact lost at %d recorded steps at %g rpm", raw.contact_loss_steps, speed
+        )
+    if raw.beyond_table_steps:
+        logger.warning(
+            "simulate: deflection beyond the pair force table at %d steps (linear extrapolation)",
+            raw.beyond_table_steps,
+        )
+
+
 def simulate(
     system: GearSystem,
     speed_rpm: float,
@@ -625,30 +655,8 @@ def simulate(
         separations=separation is not None, steady_lag=hunting if hunting else 1,
         samples_per_period=per_period,
     )
-    if status != 0:
-        raise NumericalError(
-            f"simulate: the state became non-finite in mesh period {failed} (speed {speed:g} rpm, "
-            f"step {grid.time_step:.3e} s, f_max {f_max:.4g} Hz, coupling {coupling!r})"
-        )
-    outputs = (raw.acceleration, raw.mesh_force, raw.transmission_error, raw.mesh_stiffness)
-    if not all(np.all(np.isfinite(a)) for a in outputs):
-        raise NumericalError(
-            f"simulate: non-finite output at {speed:g} rpm (coupling {coupling!r})"
-        )
-    if max_discard > 0 and not raw.steady_state_reached:
-        logger.warning(
-            "simulate: steady-state criterion (%.1e) not met after %d discarded mesh periods at "
-            "%g rpm", tolerance, raw.periods_discarded, speed,
-        )
-    if raw.contact_loss_steps:
-        logger.warning(
-            "simulate: contact lost at %d recorded steps at %g rpm", raw.contact_loss_steps, speed
-        )
-    if raw.beyond_table_steps:
-        logger.warning(
-            "simulate: deflection beyond the pair force table at %d steps (linear extrapolation)",
-            raw.beyond_table_steps,
-        )
+    _check_run(status, failed, raw, speed=speed, coupling=coupling, time_step=grid.time_step,
+               f_max=f_max, tolerance=tolerance, discarding=max_discard > 0)
     t0 = raw.periods_discarded * t_m
     return DynamicResult(
         time=t0 + (np.arange(n_out) + (0.5 if per_period else 0.0)) / rate,

@@ -14,16 +14,19 @@ import subprocess
 import pytest
 import xarray as xr
 
-from .conftest import ROOT, snakemake
+from .conftest import ROOT, TEST_CONFIG, copy_project, snakemake
 
 pytestmark = pytest.mark.workflow
 
 SCRIPT = ROOT / "tests" / "slurm" / "local_slurm.sh"
-# two independent jobs of two stages, their inputs taken from the session run: as many as
-# the one-node cluster runs side by side (one CPU each), so they finish in one round of the
-# plugin's status polling (its interval grows by 10 s after every round that sees no job
-# finish: a second round of jobs costs 15-25 s of waiting)
-TARGETS = ("results/test/paper/surfaces/grade5/seed0.nc", "results/test/paper/contact/grade7/seed0.nc")
+# two jobs of two stages that read no other stage's file: as many as the one-node cluster
+# runs side by side (one CPU each), so they finish in one round of the plugin's status
+# polling (its interval grows by 10 s after every round that sees no job finish: a second
+# round of jobs costs 15-25 s of waiting). Needing no earlier stage, the test runs from a
+# fresh copy beside the session's run rather than after it: most of its half minute is
+# waiting on the scheduler, which then overlaps the run's work instead of adding to the
+# suite's time after it
+TARGETS = ("results/test/paper/surfaces/grade5/seed0.nc", "results/test/complete_deviations/deviations/grade5/seed0.nc")
 
 
 def _skip_reason() -> str | None:
@@ -54,14 +57,18 @@ def local_slurm(tmp_path_factory):
     subprocess.run(["bash", str(SCRIPT), "stop", str(state)], timeout=120, check=True)
 
 
-def test_slurm_executor_reproduces_the_local_results(local_slurm, completed_run, tmp_path):
-    workdir = tmp_path / "run"
-    shutil.copytree(completed_run, workdir, symlinks=True)
-    for target in TARGETS:
-        (workdir / target).unlink()
-    run = snakemake(workdir, *TARGETS, "--workflow-profile", "profiles/slurm-local", "--configfile", "study.yaml")
+def test_slurm_executor_reproduces_the_local_results(local_slurm, tmp_path):
+    runs = {}
+    for name in ("local", "cluster"):
+        (tmp_path / name).mkdir()
+        runs[name] = copy_project(tmp_path / name)
+        shutil.copy2(TEST_CONFIG, runs[name] / "study.yaml")
+    assert "has been submitted" not in snakemake(runs["local"], *TARGETS, "--cores", "2", "--configfile",
+                                                 "study.yaml").stderr
+    run = snakemake(runs["cluster"], *TARGETS, "--workflow-profile", "profiles/slurm-local", "--configfile",
+                    "study.yaml")
     submitted = (run.stdout + run.stderr).count("has been submitted with SLURM jobid")
     assert submitted == len(TARGETS), "the jobs did not run through SLURM"
     for target in TARGETS:
-        with xr.open_dataset(completed_run / target) as local, xr.open_dataset(workdir / target) as cluster:
+        with xr.open_dataset(runs["local"] / target) as local, xr.open_dataset(runs["cluster"] / target) as cluster:
             xr.testing.assert_identical(local.load(), cluster.load())

@@ -1,7 +1,7 @@
 """Rule `sobol_figure`: bar chart of the Sobol indices and Morris mu* -> results/{run}/{model}/figures/sobol_indices.png."""
 
 from roughgear.io import read_netcdf, read_csv
-from roughgear.plotting import sobol_indices_figure
+from roughgear.plotting_validation import sobol_indices_figure
 from roughgear.scripting import script_logging
 
 with script_logging(snakemake.log[0]):
