@@ -57,7 +57,7 @@ def shifted_means(deflection, force_t, shapes, weight, touched, acc, out):  # pr
                 x = dj - shapes[k, i]
                 if not x > 0.0:  # this slice and every later one (larger gaps) out of contact
                     break
-                while deflection[a] > x:
+                while a > 0 and deflection[a] > x:  # (below the first node: cell 0, extrapolated)
                     a -= 1
                 cell = min(a, n_d - 2)
                 if x == deflection[cell]:  # on a node: all weight on it
