@@ -105,14 +105,14 @@ def gradient_rows(rows, a, b, c, uniform_step, out):  # pragma: no cover - compi
         non-uniform grid; :func:`gradient_coefficients`); unused with ``uniform_step``.
     uniform_step : float
         The grid step where numpy.gradient takes the grid as uniform (every step equal),
-        else 0.
+        else 0 (a grid's steps are never 0).
     out : ndarray, shape (R, n)
     """
     n_rows, n = rows.shape
     for r in range(n_rows):
         f = rows[r]
         o = out[r]
-        if uniform_step > 0.0:
+        if uniform_step != 0.0:  # (a decreasing uniform grid has a negative step)
             h = uniform_step
             for j in range(1, n - 1):
                 o[j] = (f[j + 1] - f[j - 1]) / (2.0 * h)

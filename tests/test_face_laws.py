@@ -79,6 +79,11 @@ def _interpolated_means(d, force, shapes):
     return out
 
 
+def _direct_classes(d, force, shapes):
+    """:func:`_direct` (whole-step shifts of the table) for every class."""
+    return np.stack([_direct(d, force, q) for q in shapes])
+
+
 def test_the_compiled_forming_of_the_class_laws_is_a_mean_of_interpolated_slices():
     """Off-grid gaps on a non-uniform grid, gaps that land on nodes, gaps beyond the grid,
     one gap at 0 and a uniform class: the compiled walk (roughgear._face_compiled) against
@@ -90,7 +95,8 @@ def test_the_compiled_forming_of_the_class_laws_is_a_mean_of_interpolated_slices
     force = np.geomspace(2e12, 4e12, 9)[:, None] * d[None, :] ** 1.5
     shapes = np.sort(rng.uniform(0.0, 3e-5, (6, 13)), axis=1)
     shapes[:, 0] = 0.0
-    shapes[1, 4:7] = d[[30, 31, 60]]      # x = d_j - Q on a node for many j
+    shapes[1, 4:7] = d[[30, 31, 60]]      # gaps equal to nodes (x = d_j - Q is not a node here:
+                                         # the dyadic grid below puts every x on one)
     shapes[2, -1] = 5e-5                 # a slice never in contact on this grid
     shapes[3] = 0.0                      # a uniform face
     shapes = np.sort(shapes, axis=1)
@@ -100,6 +106,14 @@ def test_the_compiled_forming_of_the_class_laws_is_a_mean_of_interpolated_slices
     np.testing.assert_array_equal(got[3], force)
     with pytest.raises(ValueError, match="sorted ascending"):
         _shifted_means(d, force, shapes[:, ::-1])
+    # gaps that are multiples of a dyadic grid's step: every d_j - Q on a node (the exact branch)
+    h = 2.0**-23
+    uniform = np.arange(80) * h
+    law = np.geomspace(1.0, 3.0, 5)[:, None] * (uniform[None, :] / h) ** 1.5
+    on_nodes = np.sort(rng.integers(0, 30, (4, 9)), axis=1) * h
+    got = _shifted_means(uniform, law, on_nodes)
+    np.testing.assert_allclose(got, _interpolated_means(uniform, law, on_nodes), rtol=0.0, atol=1e-15 * law.max())
+    np.testing.assert_allclose(got, _direct_classes(uniform, law, on_nodes), rtol=1e-15, atol=0.0)
 
 
 @pytest.mark.parametrize("grid", ["geometric", "uniform", "three nodes"])
@@ -109,10 +123,12 @@ def test_the_compiled_tangent_is_numpys_gradient_bit_for_bit(grid):
     from roughgear._face_compiled import gradient_coefficients, gradient_rows
 
     rng = np.random.default_rng(12)
+    # a dyadic step: every difference of the grid equal, so numpy takes its uniform branch
     x = {"geometric": np.concatenate([[0.0], np.geomspace(1e-8, 1e-4, 299)]),
-         "uniform": np.arange(64) * 0.25e-6, "three nodes": np.array([0.0, 1e-6, 3e-6])}[grid]
+         "uniform": np.arange(64) * 2.0**-22, "three nodes": np.array([0.0, 1e-6, 3e-6])}[grid]
     rows = rng.normal(size=(50, x.size)) * 1e4
     a, b, c, step = gradient_coefficients(x)
+    assert (step > 0.0) == (grid == "uniform")
     got = np.empty_like(rows)
     gradient_rows(rows, a, b, c, step, got)
     np.testing.assert_array_equal(got, np.gradient(rows, x, axis=-1, edge_order=2))

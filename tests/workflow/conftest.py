@@ -44,9 +44,12 @@ def copy_project(target: Path) -> Path:
 
 def copy_env(workdir: Path) -> dict[str, str]:
     """The environment of a Snakemake run in the copy ``workdir``: the package imported from
-    the copy, and its bytecode written there. A copy starts without bytecode; where the host
-    sets ``PYTHONDONTWRITEBYTECODE`` (this project's CI machines do) every job of a run
-    would compile the package's modules again (0.15 s of a dynamics job's 0.9 s of imports)."""
+    the copy, and bytecode written as Python does by default. A copy starts without bytecode;
+    where the host sets ``PYTHONDONTWRITEBYTECODE`` (this project's CI machines do) every job
+    of a run would compile the package's modules again (0.15 s of a dynamics job's 0.9 s of
+    imports). The installed packages have their bytecode from pip, so in practice only the
+    copy's ``__pycache__`` folders are written (``PYTHONPYCACHEPREFIX`` would keep all of it
+    elsewhere, but would then compile numpy, pandas and xarray anew in the first job)."""
     env = dict(os.environ, PYTHONPATH=str(workdir))
     env.pop("PYTHONDONTWRITEBYTECODE", None)
     return env

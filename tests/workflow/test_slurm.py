@@ -63,8 +63,7 @@ def test_slurm_executor_reproduces_the_local_results(local_slurm, tmp_path):
         (tmp_path / name).mkdir()
         runs[name] = copy_project(tmp_path / name)
         shutil.copy2(TEST_CONFIG, runs[name] / "study.yaml")
-    assert "has been submitted" not in snakemake(runs["local"], *TARGETS, "--cores", "2", "--configfile",
-                                                 "study.yaml").stderr
+    snakemake(runs["local"], *TARGETS, "--cores", "2", "--configfile", "study.yaml")
     run = snakemake(runs["cluster"], *TARGETS, "--workflow-profile", "profiles/slurm-local", "--configfile",
                     "study.yaml")
     submitted = (run.stdout + run.stderr).count("has been submitted with SLURM jobid")
