@@ -88,7 +88,7 @@ def test_the_modes_approach_the_torsional_mode_with_rigid_bearings_and_name_only
                                             rel=1e-12)
 
 
-def test_robustness_marks_a_sign_that_flips_and_a_size_that_holds():
+def test_robustness_marks_a_sign_that_flips_and_a_size_that_holds(tmp_path, monkeypatch):
     base = np.array([100.0, 100.0])[:, None, None] + np.zeros((2, 3, 2))
     rng = np.random.default_rng(3)
     noise = 0.1 * rng.standard_normal((2, 3, 2))
@@ -112,6 +112,16 @@ def test_robustness_marks_a_sign_that_flips_and_a_size_that_holds():
     assert by_point.loc["op4", "sign"] == "flips" and not bool(by_point.loc["op4", "size_holds"])
     assert by_point.loc["op4", "least_relative_change"] == pytest.approx(-0.05, abs=0.01)
     assert by_point.loc["op1", "settings"] == 3 and by_point.loc["op1", "n_seeds"] == 3
+    # the figure draws one panel per base model with a marker per setting and point
+    from roughgear import plotting_validation
+
+    drawn = []
+    real_save = plotting_validation._save
+    monkeypatch.setattr(plotting_validation, "_save", lambda fig, path, **kw: drawn.append(fig) or real_save(fig, path, **kw))
+    plotting_validation.robustness_figure(settings, verdict, tmp_path / "robustness.png")
+    assert (tmp_path / "robustness.png").read_bytes()[:4] == b"\x89PNG"
+    (ax,) = drawn[0].axes
+    assert len(ax.get_xticklabels()) == 2  # the two operating points
     # one seed cannot resolve a sign: unresolved, not holding nor flipping
     one = {name: ds.isel(seed=[0]) for name, ds in summaries.items()}
     _, verdict = robustness_job(one, variations, SURFACES, conf_level=0.95,
