@@ -282,11 +282,12 @@ def pair_force_table(tables: mesh.MeshTables, model: str) -> PairForceTable:
 def _with_helix(separation: PairSeparation, tables: mesh.MeshTables, settings: ChainSettings, model: str,
                 seed: int) -> PairSeparation:
     """``separation`` with the helix deviations of realisation ``seed`` across the face
-    (:func:`roughgear.face_laws.helix_separation`), on the arrays the dynamics stage reads
-    from the mesh tables' file (the uniform-face law of ``model``, the slice centres, the lead)."""
-    from roughgear.face_laws import helix_separation
+    (:func:`roughgear.face_laws.helix_laws`), on the arrays the dynamics stage reads from the
+    mesh tables' file (the uniform-face law of ``model``, the slice centres, the lead)."""
+    from roughgear.face_laws import helix_laws
     from roughgear.gear.face_load import slice_centres
     from roughgear.gear.iso1328 import pair_helix
+    from roughgear.separation import with_face_laws
 
     draw, gear = settings.deviations, settings.gear
     helix = pair_helix(int(gear["teeth_driving"]), int(gear["teeth_driven"]), float(gear["module"]),
@@ -295,9 +296,10 @@ def _with_helix(separation: PairSeparation, tables: mesh.MeshTables, settings: C
     index = tables.models.index(model)
     uniform = tables.pair_force[index] if tables.uniform_pair_force is None else tables.uniform_pair_force[index]
     # the tables' lead (None: a uniform face; the stage's file holds zeros then, which add nothing)
-    return helix_separation(separation, settings.geometry, helix, tables.deflections, uniform,
-                            slice_centres(settings.geometry.pair.face_width, tables.n_slices), tables.lead,
-                            int(draw["face_classes"]))
+    laws = helix_laws(settings.geometry, helix, tables.deflections, uniform,
+                      slice_centres(settings.geometry.pair.face_width, tables.n_slices), tables.lead,
+                      int(draw["face_classes"]))
+    return with_face_laws(separation, laws)
 
 
 def _point_run(tables: mesh.MeshTables, settings: ChainSettings, model: str, torque: float,

@@ -42,9 +42,8 @@ from roughgear import checks
 from roughgear.errors import ConfigError
 from roughgear.gear.geometry import GearGeometry, hunting_period, tooth_identity
 from roughgear.gear.iso1328 import HelixDeviations
-from roughgear.separation import PairSeparation, with_face_laws
 
-__all__ = ["FaceLaws", "face_laws", "helix_from_dataset", "helix_gaps", "helix_separation"]
+__all__ = ["FaceLaws", "face_laws", "helix_from_dataset", "helix_gaps", "helix_laws", "tables_helix_laws"]
 
 
 @dataclass(frozen=True)
@@ -231,17 +230,26 @@ def face_laws(deflection: NDArray[np.float64], force: NDArray[np.float64], gaps:
                     gap_rms=float(np.sqrt(np.mean((residual - mid[:, None]) ** 2))), shape=centre)
 
 
-def helix_separation(separation: PairSeparation, geometry: GearGeometry,
-                     helix: tuple[HelixDeviations, HelixDeviations], deflection: NDArray[np.float64],
-                     uniform_force: NDArray[np.float64], face_position: NDArray[np.float64],
-                     lead: NDArray[np.float64] | None, classes: int) -> PairSeparation:
-    """``separation`` (pitch, profile, relief) with the helix deviations ``helix`` of both
-    gears across the face: the gaps of every pair's slices (:func:`helix_gaps`, on the mesh
-    tables' slice centres and common lead), their classes' laws from the uniform-face law
-    (:func:`face_laws`), each pair's common gap added to its row (:func:`roughgear.separation.with_face_laws`).
-    The dynamics stage and the chain both call this, on the same arrays."""
+def helix_laws(geometry: GearGeometry, helix: tuple[HelixDeviations, HelixDeviations],
+               deflection: NDArray[np.float64], uniform_force: NDArray[np.float64],
+               face_position: NDArray[np.float64], lead: NDArray[np.float64] | None, classes: int) -> FaceLaws:
+    """The face laws of the helix deviations ``helix`` of both gears: the gaps of every pair's
+    slices (:func:`helix_gaps`, on the mesh tables' slice centres and common lead), grouped
+    into their classes' laws from the uniform-face law (:func:`face_laws`). A separation
+    reads them through :func:`roughgear.separation.with_face_laws`; the dynamics stage, the
+    loaded-TE check (:func:`tables_helix_laws`) and the chain all form them here."""
     gaps = helix_gaps(geometry, helix[0], helix[1], face_position, lead)
-    return with_face_laws(separation, face_laws(deflection, uniform_force, gaps, classes))
+    return face_laws(deflection, uniform_force, gaps, classes)
+
+
+def tables_helix_laws(tables: Any, contact_model: str, geometry: GearGeometry,
+                      helix: tuple[HelixDeviations, HelixDeviations], classes: int) -> FaceLaws:
+    """:func:`helix_laws` on a mesh tables dataset of the mesh stage (read by name: its
+    deflection grid, the uniform-face law of ``contact_model``, the slice centres and the
+    common lead)."""
+    return helix_laws(geometry, helix, tables["deflection"].values,
+                      tables["uniform_pair_force"].sel(contact_model=contact_model).values,
+                      tables["face_position"].values, tables["lead_separation"].values, classes)
 
 
 def helix_from_dataset(ds: Any) -> tuple[HelixDeviations, HelixDeviations] | None:

@@ -30,8 +30,9 @@ __all__ = [
 def nodal_tangent(force: NDArray[np.float64], deflection: NDArray[np.float64]) -> NDArray[np.float64]:
     """dF/d delta at the nodes of ``force`` along its last axis, on ``deflection`` [N/m]:
     numpy.gradient, second order inside and one-sided second order at the ends (first order
-    with two nodes); :meth:`PairForceTable.tangent_stiffness` and the per-tooth face laws
-    (:class:`roughgear.face_laws.FaceLaws`) both take it."""
+    with two nodes); :meth:`PairForceTable.tangent_stiffness` takes it, the per-tooth face
+    laws (:meth:`roughgear.face_laws.FaceLaws.stacked_tangent`) its compiled twin of the same
+    bits on three nodes or more."""
     return np.gradient(force, deflection, axis=-1, edge_order=2 if deflection.size >= 3 else 1)
 
 

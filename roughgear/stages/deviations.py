@@ -115,4 +115,3 @@ def separation_from_dataset(ds: xr.Dataset) -> PairSeparation:
     return PairSeparation(position=ds["position"].values, separation=ds["separation"].values,
                           teeth_driving=int(ds.attrs["teeth_driving"]),
                           teeth_driven=int(ds.attrs["teeth_driven"]))
-

@@ -100,7 +100,7 @@ def dynamics_job(mesh_ds: xr.Dataset, separation: PairSeparation | None = None, 
     helix : (HelixDeviations, HelixDeviations), optional
         The helix deviations of both gears (a model with ``deviations.helix``,
         :func:`roughgear.face_laws.helix_from_dataset`): each tooth pair then reads
-        its class's face law (:func:`roughgear.face_laws.helix_separation`, with
+        its class's face law (:func:`roughgear.face_laws.tables_helix_laws`, with
         ``deviations["face_classes"]``); its ``face_classes``, ``face_gap_error`` and ``face_gap_rms`` are written.
 
     Returns
@@ -134,15 +134,14 @@ def dynamics_job(mesh_ds: xr.Dataset, separation: PairSeparation | None = None, 
     relief = modification_of(mesh_ds, geometry)
     separation = combine_separations(separation, relief)
     if helix is not None:  # each tooth pair's face slices from gaps of their own
-        from roughgear.face_laws import helix_separation
+        from roughgear.face_laws import tables_helix_laws
+        from roughgear.separation import with_face_laws
 
         if separation is None or deviations is None or "face_classes" not in deviations:
             raise ValueError(f"{where}: helix deviations need the pitch and profile deviations and "
                              "deviations.face_classes")
-        separation = helix_separation(
-            separation, geometry, helix, mesh_ds["deflection"].values,
-            mesh_ds["uniform_pair_force"].sel(contact_model=dynamics["contact_model"]).values,
-            mesh_ds["face_position"].values, mesh_ds["lead_separation"].values, int(deviations["face_classes"]))
+        separation = with_face_laws(separation, tables_helix_laws(
+            mesh_ds, dynamics["contact_model"], geometry, helix, int(deviations["face_classes"])))
     if dynamics.get("record", "periods") != "hunting":
         # the runner (and with it numba and the compiled integrator, about 0.2 s) is imported
         # here: the summary and the figures read this stage's files without running it

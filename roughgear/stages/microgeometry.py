@@ -39,7 +39,7 @@ from roughgear.dynamics.deviations import (
 )
 from roughgear.dynamics.tables import PairForceTable
 from roughgear.errors import DataError
-from roughgear.face_laws import helix_from_dataset
+from roughgear.face_laws import helix_from_dataset, tables_helix_laws
 from roughgear.gear.face_load import lead_separation, mesh_misalignment, slice_centres
 from roughgear.gear.geometry import GearGeometry, GearPair, gear_geometry
 from roughgear.gear.iso6336_face_load import iso6336_k_hbeta
@@ -123,7 +123,7 @@ def transmission_error_job(realisations: Sequence[tuple[xr.Dataset, xr.Dataset |
         Model name, recorded.
     face_classes : int, optional
         A model with helix deviations (its deviations files hold them): the pairs' face
-        laws, as its dynamics reads them (:func:`roughgear.face_laws.helix_separation`).
+        laws, as its dynamics reads them (:func:`roughgear.face_laws.tables_helix_laws`).
 
     Returns
     -------
@@ -171,14 +171,10 @@ def transmission_error_job(realisations: Sequence[tuple[xr.Dataset, xr.Dataset |
         if helix is not None:  # each pair's face law, as the model's dynamics reads it
             if face_classes is None:
                 raise DataError(f"{where}: its deviations hold helix deviations; allowed: with face_classes")
-            from roughgear.face_laws import face_laws, helix_gaps
             from roughgear.separation import with_face_laws
 
             # one set of laws for both cases (they differ by the relief, a separation)
-            laws = face_laws(mesh_ds["deflection"].values,
-                             mesh_ds["uniform_pair_force"].sel(contact_model=contact_model).values,
-                             helix_gaps(geometry, helix[0], helix[1], mesh_ds["face_position"].values,
-                                        mesh_ds["lead_separation"].values), int(face_classes))
+            laws = tables_helix_laws(mesh_ds, contact_model, geometry, helix, int(face_classes))
             cases = [with_face_laws(case, laws) for case in cases]
         for separation in cases:
             te = static_transmission_error(table, geometry, separation, forces, samples_per_period=n)

@@ -7,4 +7,4 @@ from roughgear.scripting import script_logging
 
 with script_logging(snakemake.log[0]):
     plotting_validation.robustness_figure(read_csv(snakemake.input.settings),
-                               read_csv(snakemake.input.verdict), snakemake.output[0])
+                                          read_csv(snakemake.input.verdict), snakemake.output[0])
