@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import re
 import string
+from pathlib import Path
 
 import pytest
 
@@ -66,3 +67,58 @@ def test_two_runs_never_share_a_file():
         values = {name: "x" for name in _fields(kind)}
         one, other = layout.path(kind, "one", **values), layout.path(kind, "other", **values)
         assert one.startswith("results/one/") and other.startswith("results/other/") and one != other
+
+
+ROOT = Path(__file__).resolve().parents[1]
+#: the documents a user reads for where the files are
+DOCS = ("README.md", "config/README.md", *(f"docs/{p.name}" for p in sorted((ROOT / "docs").glob("*.md"))))
+
+
+def _documented_result_paths():
+    """(document, line number, path) of every ``results/...`` path the documents name, but
+    the old column of docs/results.md's table of the paths before the one-tree layout."""
+    found = []
+    for name in DOCS:
+        old = ""  # "" outside the old layout's paragraph and table, "text", then "table"
+        for number, line in enumerate((ROOT / name).read_text(encoding="utf-8").splitlines(), start=1):
+            if line.startswith("Before the one-tree layout"):
+                old = "text"
+            elif old and line.startswith("|"):
+                old = "table"
+            elif old == "table":
+                old = ""
+            if old == "text":
+                continue
+            text = line.split("|")[2] if old == "table" and line.count("|") >= 3 else line
+            found += [(name, number, path) for path in re.findall(r"results/[^\s`'\")\],;]+", text)]
+    return found
+
+
+def test_every_result_path_the_documents_name_is_in_the_layout():
+    """Each documented path starts in a run (a placeholder or a run the project's configs
+    name), then a model (a placeholder or a model of config/config.yaml) or one of the
+    study's own folders and files of :data:`roughgear.layout.PATTERNS`: the layout before
+    the one tree (``results/surfaces/...``, ``results/variants/...``) is caught."""
+    import yaml
+
+    root = ROOT
+    default = yaml.safe_load((root / "config/config.yaml").read_text())
+    runs = {"{run}", "<run>", "<name>", default["run"], yaml.safe_load((root / "config/test/config.yaml").read_text())["run"]}
+    runs |= {yaml.safe_load(p.read_text()).get("run") for p in (root / "config/examples").glob("*.yaml")}
+    models = {"{model}", "<model>", "<name>", "*", *default["models"]}
+    # the robustness target's variations are models named after their base (docs/results.md)
+    variation = re.compile(r"\{model\}_(damping|share)\{.*")
+    study_own = {pattern.split("/")[0] for pattern in layout.PATTERNS.values() if not pattern.startswith("{model}")}
+    study_own |= {"report.html", "*"}
+    paths = _documented_result_paths()
+    assert len(paths) > 50  # the documents do name them
+    wrong = []
+    for name, number, path in paths:
+        parts = path.rstrip(".:").split("/")
+        if len(parts) < 2 or not parts[1]:
+            continue  # results/ itself
+        if parts[1] not in runs:
+            wrong.append(f"{name}:{number}: {path} (run {parts[1]!r})")
+        elif len(parts) > 2 and parts[2] and parts[2] not in models | study_own and not variation.match(parts[2]):
+            wrong.append(f"{name}:{number}: {path} ({parts[2]!r} is neither a model nor the study's own)")
+    assert not wrong, "\n".join(wrong)
