@@ -3,6 +3,7 @@ and the studies the workflow refuses before any job (the Snakefile's checks, in 
 
 import copy
 import functools
+import re
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -829,3 +830,33 @@ def test_validation_leaves_the_shared_schema_as_read():
         for config in (study.config, *study.models.values()):
             scribble(config)
     assert shared_schema() == before
+
+
+def _schema_keys(node, path=()):
+    """Every key the schema allows, as its path (``*`` for a mapping's free keys or a list item)."""
+    if not isinstance(node, dict):
+        return
+    for key, sub in (node.get("properties") or {}).items():
+        yield (*path, key)
+        yield from _schema_keys(sub, (*path, key))
+    for key in ("additionalProperties", "items"):
+        if isinstance(node.get(key), dict):
+            yield from _schema_keys(node[key], (*path, "*"))
+    for key in ("oneOf", "anyOf", "allOf"):
+        for sub in node.get(key) or []:
+            yield from _schema_keys(sub, path)
+
+
+def test_every_key_of_the_schema_is_documented_in_the_config_readme():
+    """config/README.md is the user's reference of the study file: each key the schema
+    allows appears there in code type (alone or in a dotted path such as
+    ``lambda_c.model``); a key added to the schema without a line there fails."""
+    from roughgear.config import load_schema
+
+    readme = (ROOT / "config" / "README.md").read_text(encoding="utf-8")
+    documented = {word for span in re.findall(r"`([^`]*)`", readme)
+                  for word in re.findall(r"[A-Za-z_][A-Za-z0-9_]*", span)}
+    keys = list(_schema_keys(load_schema(SCHEMA)))
+    assert len(keys) > 200
+    missing = [".".join(path) for path in keys if path[-1] not in documented]
+    assert not missing, f"schema keys without a line in config/README.md: {missing}"
