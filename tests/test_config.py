@@ -860,3 +860,76 @@ def test_every_key_of_the_schema_is_documented_in_the_config_readme():
     assert len(keys) > 200
     missing = [".".join(path) for path in keys if path[-1] not in documented]
     assert not missing, f"schema keys without a line in config/README.md: {missing}"
+
+
+def _readme_defaults() -> dict[tuple[str, str], list[tuple[int, str]]]:
+    """config/README.md's tables: (section, key in code type in a row's first cell) -> (line,
+    the row's cell under the header ``default``). A table's sections are the names in code
+    type of the heading above it (their first dotted part; none under "Top level")."""
+    rows: dict[tuple[str, str], list[tuple[int, str]]] = {}
+    column, sections, fenced = None, {""}, False
+    lines = (ROOT / "config" / "README.md").read_text(encoding="utf-8").splitlines()
+    for number, line in enumerate(lines, start=1):
+        if line.startswith("```"):
+            fenced = not fenced
+        if fenced:
+            continue
+        if line.startswith("#"):
+            sections = {name.split(".")[0] for name in re.findall(r"`([^`]+)`", line)} or {""}
+        if not line.startswith("|"):
+            column = None
+            continue
+        cells = [cell.strip() for cell in line.strip().strip("|").split("|")]
+        if "default" in cells and "key" in cells[0]:
+            column = cells.index("default")
+        elif column is not None and len(cells) > column and not set(line) <= set("|-: "):
+            for key in re.findall(r"`([^`]+)`", cells[0]):
+                for section in sections:
+                    rows.setdefault((section, key), []).append((number, cells[column]))
+    return rows
+
+
+def _schema_defaults(node, path=()):
+    """(path, default) of every key whose schema default is a number, a string, a boolean or
+    null (``*``: a mapping's free keys, the surfaces' and the models')."""
+    for key, sub in ((node or {}).get("properties") or {}).items():
+        if isinstance(sub, dict):
+            if "default" in sub and (sub["default"] is None or isinstance(sub["default"], (bool, int, float, str))):
+                yield (*path, key), sub["default"]
+            yield from _schema_defaults(sub, (*path, key))
+    if isinstance((node or {}).get("additionalProperties"), dict):
+        yield from _schema_defaults(node["additionalProperties"], (*path, "*"))
+
+
+def _states(value, cell: str) -> bool:
+    if value is None:
+        return "null" in cell or "none" in cell
+    if isinstance(value, bool):
+        return ("true" if value else "false") in cell.lower()
+    if isinstance(value, (int, float)):
+        numbers = [float(n) for n in re.findall(r"-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?", cell.replace(" ", ""))]
+        return any(np.isclose(n, value, rtol=1e-9, atol=0.0) for n in numbers)
+    return value in cell
+
+
+def test_the_config_readme_states_the_schema_s_defaults():
+    """Where config/README.md has a row for a key (the key alone or as the tail of its
+    dotted path) its default column states the schema's default: the number (in any
+    notation), the boolean or the string. A default changed in the schema and not in the
+    reference fails (`dynamics.figure_operating_point` said `op2`, the schema's null)."""
+    from roughgear.config import load_schema
+
+    rows = _readme_defaults()
+    checked, wrong = 0, []
+    for path, default in _schema_defaults(load_schema(SCHEMA)):
+        # the section's table, the key alone or as the tail of its dotted path
+        section, rest = (path[0], [part for part in path[1:] if part != "*"]) if len(path) > 1 else ("", list(path))
+        tails = [".".join(rest[start:]) for start in range(len(rest))]
+        found = next((rows[section, tail] for tail in tails if (section, tail) in rows), None)
+        if found is None:
+            continue
+        checked += 1
+        if not any(_states(default, cell) for _, cell in found):
+            wrong.append(f"{'.'.join(path)}: schema {default!r}, config/README.md:{found[0][0]} {found[0][1]!r}")
+    assert checked > 100
+    assert not wrong, "\n".join(wrong)
