@@ -894,8 +894,9 @@ def _schema_defaults(node, path=()):
     null (``*``: a mapping's free keys, the surfaces' and the models')."""
     for key, sub in ((node or {}).get("properties") or {}).items():
         if isinstance(sub, dict):
-            if "default" in sub and (sub["default"] is None or isinstance(sub["default"], (bool, int, float, str))):
-                yield (*path, key), sub["default"]
+            value = sub.get("default", ...)
+            if value is None or isinstance(value, (bool, int, float, str)):
+                yield (*path, key), value
             yield from _schema_defaults(sub, (*path, key))
     if isinstance((node or {}).get("additionalProperties"), dict):
         yield from _schema_defaults(node["additionalProperties"], (*path, "*"))
@@ -923,13 +924,14 @@ def test_the_config_readme_states_the_schema_s_defaults():
     checked, wrong = 0, []
     for path, default in _schema_defaults(load_schema(SCHEMA)):
         # the section's table, the key alone or as the tail of its dotted path
-        section, rest = (path[0], [part for part in path[1:] if part != "*"]) if len(path) > 1 else ("", list(path))
+        section, rest = ("", list(path)) if len(path) == 1 else (path[0], [p for p in path[1:] if p != "*"])
         tails = [".".join(rest[start:]) for start in range(len(rest))]
         found = next((rows[section, tail] for tail in tails if (section, tail) in rows), None)
         if found is None:
             continue
         checked += 1
         if not any(_states(default, cell) for _, cell in found):
-            wrong.append(f"{'.'.join(path)}: schema {default!r}, config/README.md:{found[0][0]} {found[0][1]!r}")
+            line, cell = found[0]
+            wrong.append(f"{'.'.join(path)}: schema {default!r}, config/README.md:{line} {cell!r}")
     assert checked > 100
     assert not wrong, "\n".join(wrong)

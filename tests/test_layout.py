@@ -11,6 +11,8 @@ import pytest
 
 from roughgear import layout
 
+ROOT = Path(__file__).resolve().parents[1]
+
 
 def test_a_path_is_the_pattern_of_its_kind_in_its_run_with_its_fields():
     assert layout.path("mesh", "test", model="complete", surface="grade6", seed=1) == (
@@ -69,7 +71,6 @@ def test_two_runs_never_share_a_file():
         assert one.startswith("results/one/") and other.startswith("results/other/") and one != other
 
 
-ROOT = Path(__file__).resolve().parents[1]
 #: the documents a user reads for where the files are
 DOCS = ("README.md", "config/README.md", *(f"docs/{p.name}" for p in sorted((ROOT / "docs").glob("*.md"))))
 
@@ -101,15 +102,15 @@ def test_every_result_path_the_documents_name_is_in_the_layout():
     the one tree (``results/surfaces/...``, ``results/variants/...``) is caught."""
     import yaml
 
-    root = ROOT
-    default = yaml.safe_load((root / "config/config.yaml").read_text())
-    runs = {"{run}", "<run>", "<name>", default["run"], yaml.safe_load((root / "config/test/config.yaml").read_text())["run"]}
-    runs |= {yaml.safe_load(p.read_text()).get("run") for p in (root / "config/examples").glob("*.yaml")}
+    studies = [ROOT / "config/config.yaml", ROOT / "config/test/config.yaml",
+               *sorted((ROOT / "config/examples").glob("*.yaml"))]
+    runs = {"{run}", "<run>", "<name>"} | {yaml.safe_load(path.read_text()).get("run") for path in studies}
+    default = yaml.safe_load(studies[0].read_text())
     models = {"{model}", "<model>", "<name>", "*", *default["models"]}
     # the robustness target's variations are models named after their base (docs/results.md)
     variation = re.compile(r"\{model\}_(damping|share)\{.*")
-    study_own = {pattern.split("/")[0] for pattern in layout.PATTERNS.values() if not pattern.startswith("{model}")}
-    study_own |= {"report.html", "*"}
+    study_own = {pattern.split("/")[0] for pattern in layout.PATTERNS.values()
+                 if not pattern.startswith("{model}")} | {"report.html", "*"}
     paths = _documented_result_paths()
     assert len(paths) > 50  # the documents do name them
     wrong = []
@@ -119,6 +120,7 @@ def test_every_result_path_the_documents_name_is_in_the_layout():
             continue  # results/ itself
         if parts[1] not in runs:
             wrong.append(f"{name}:{number}: {path} (run {parts[1]!r})")
-        elif len(parts) > 2 and parts[2] and parts[2] not in models | study_own and not variation.match(parts[2]):
+        elif (len(parts) > 2 and parts[2] and parts[2] not in models | study_own
+              and not variation.match(parts[2])):
             wrong.append(f"{name}:{number}: {path} ({parts[2]!r} is neither a model nor the study's own)")
     assert not wrong, "\n".join(wrong)
