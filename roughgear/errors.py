@@ -11,8 +11,14 @@ from __future__ import annotations
 import reprlib
 from typing import Any
 
-__all__ = ["MAX_MESSAGE", "ConfigError", "DataError", "NumericalError", "RoughgearError", "cut_message",
-           "short_repr"]
+__all__ = ["MAX_MESSAGE", "TALLY", "ConfigError", "DataError", "NumericalError", "RoughgearError",
+           "cut_message", "short_repr"]
+
+#: ``extra={TALLY: "what happened"}`` on a log record: an event of one run, not a fault, that
+#: a job of many runs reports once (:func:`roughgear.scripting.script_logging`: an INFO line
+#: per run in the job's log, one WARNING with the count on the terminal at the job's end),
+#: so that a map job of hundreds of runs says it in one line
+TALLY = "roughgear_tally"
 
 #: Longest message of a config or data error, characters (an input can be of any size; its
 #: message stays readable).

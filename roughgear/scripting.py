@@ -3,10 +3,26 @@
 from __future__ import annotations
 
 import logging
+from collections import Counter
 from collections.abc import Iterator
 from contextlib import contextmanager
 
+from roughgear.errors import TALLY
+
 __all__ = ["script_logging"]
+
+
+class _Tally(logging.Handler):
+    """Counts the records that carry :data:`TALLY`, by what they say happened."""
+
+    def __init__(self) -> None:
+        super().__init__(level=logging.DEBUG)
+        self.counts: Counter[str] = Counter()
+
+    def emit(self, record: logging.LogRecord) -> None:
+        what = getattr(record, TALLY, None)
+        if what:
+            self.counts[what] += 1
 
 
 @contextmanager
@@ -14,11 +30,16 @@ def script_logging(log_path: str | None) -> Iterator[logging.Logger]:
     """Send ``logging`` of the job to ``log_path``; log and re-raise any exception.
 
     The job's own log file gets everything from INFO up; the terminal (Snakemake's
-    output) only warnings and errors.
+    output) only warnings and errors, and, at the end of the job, one warning per kind of
+    tallied event (:data:`~roughgear.errors.TALLY`) with the number of runs it happened in.
+    The root logger's handlers and level are those of before when the block ends.
     """
+    root = logging.getLogger()
+    before = (root.handlers[:], root.level)
     console = logging.StreamHandler()
     console.setLevel(logging.WARNING)
-    handlers: list[logging.Handler] = [console]
+    tally = _Tally()
+    handlers: list[logging.Handler] = [console, tally]
     if log_path:
         handlers.append(logging.FileHandler(log_path, mode="w"))
     logging.basicConfig(level=logging.INFO, handlers=handlers, force=True,
@@ -26,6 +47,15 @@ def script_logging(log_path: str | None) -> Iterator[logging.Logger]:
     logger = logging.getLogger("roughgear")
     try:
         yield logger
+        where = f"each run in {log_path}" if log_path else "each run at INFO"
+        for what, count in sorted(tally.counts.items()):
+            logger.warning("%s in %d run%s of this job (%s)", what, count, "" if count == 1 else "s", where)
     except Exception:
         logger.exception("job failed")
         raise
+    finally:
+        for handler in handlers:
+            root.removeHandler(handler)
+            handler.close()
+        root.handlers[:] = before[0]
+        root.setLevel(before[1])

@@ -113,7 +113,7 @@ from roughgear.dynamics import limits
 from roughgear.dynamics.deviations import PairSeparation
 from roughgear.dynamics.statics import mean_mesh_stiffness, natural_frequencies, static_equilibrium
 from roughgear.dynamics.system import DOF_NAMES, GearSystem
-from roughgear.errors import ConfigError, NumericalError
+from roughgear.errors import TALLY, ConfigError, NumericalError
 from roughgear.gear.geometry import GearGeometry, candidate_pairs, mesh_frequency
 from roughgear.separation import extended_contact_separation
 
@@ -546,8 +546,11 @@ def _check_run(status: int, failed: int, raw: Any, *, speed: float, coupling: st
             "%g rpm", tolerance, raw.periods_discarded, speed,
         )
     if raw.contact_loss_steps:
-        logger.warning(
-            "simulate: contact lost at %d recorded steps at %g rpm", raw.contact_loss_steps, speed
+        # a regime, not a fault (the teeth separate and impact; the record holds it as
+        # fraction_mesh_out_of_contact): the run's log line, and one count per job
+        logger.info(
+            "simulate: contact lost at %d recorded steps at %g rpm", raw.contact_loss_steps, speed,
+            extra={TALLY: "contact lost (the teeth separated) at some recorded steps"},
         )
     if raw.beyond_table_steps:
         logger.warning(

@@ -314,6 +314,31 @@ def test_contact_loss_gives_zero_force_and_is_counted():
     assert np.all(r.mesh_stiffness[lost_geometrically] == 0.0)
 
 
+def test_contact_loss_is_a_line_of_the_run_s_log_and_one_count_of_the_job_s(tmp_path, capsys):
+    """Contact loss is a regime (the teeth separate), not a fault: each run says it at INFO in
+    the job's log, and a job of many runs (a map part has hundreds) says on the terminal
+    once how many runs it happened in, beside the warnings that are faults."""
+    from roughgear.scripting import script_logging
+
+    sys_ = GearSystem(geometry=GEOMETRY, pair_force=profile_linear_table(), torque_driving=50.0)
+    speed = natural_frequencies(sys_)[-1] * 60.0 / 35.0
+    log = tmp_path / "job.log"
+    with script_logging(str(log)):
+        for _ in range(2):
+            assert simulate(sys_, speed, mesh_periods_discard=(50, 300), mesh_periods_record=20).contact_loss_steps
+        simulate(sys_, 2000.0, mesh_periods_discard=(1, 2), mesh_periods_record=1)  # a fault: no steady state
+    terminal = [line for line in capsys.readouterr().err.splitlines() if " WARNING " in line]
+    assert len(terminal) == 2, terminal
+    assert "steady-state" in terminal[0]
+    assert terminal[1].endswith(f"contact lost (the teeth separated) at some recorded steps in 2 runs of this "
+                                f"job (each run in {log})")
+    lines = log.read_text().splitlines()
+    assert sum(" INFO simulate: contact lost at " in line for line in lines) == 2
+    assert lines[-1] == next(line for line in lines if " WARNING contact lost" in line)
+    # and the caller's logging is as it was (pytest's own handlers)
+    assert not [h for h in logging.getLogger().handlers if getattr(h, "baseFilename", None) == str(log)]
+
+
 def test_steady_state_criterion():
     sys_ = system(hertz_table())
     r = simulate(sys_, 2000.0, mesh_periods_discard=(50, 2000), mesh_periods_record=7)
