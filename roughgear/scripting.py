@@ -30,32 +30,39 @@ def script_logging(log_path: str | None) -> Iterator[logging.Logger]:
     """Send ``logging`` of the job to ``log_path``; log and re-raise any exception.
 
     The job's own log file gets everything from INFO up; the terminal (Snakemake's
-    output) only warnings and errors, and, at the end of the job, one warning per kind of
-    tallied event (:data:`~roughgear.errors.TALLY`) with the number of runs it happened in.
-    The root logger's handlers and level are those of before when the block ends.
+    output) only warnings and errors, and, at the end of the job (a failed one too), one
+    warning per kind of tallied event (:data:`~roughgear.errors.TALLY`) with the number of
+    runs it happened in. The root logger's handlers (untouched: set aside, not closed) and
+    level are those of before when the block ends.
     """
     root = logging.getLogger()
-    before = (root.handlers[:], root.level)
+    handlers_before, level_before = root.handlers[:], root.level
     console = logging.StreamHandler()
     console.setLevel(logging.WARNING)
     tally = _Tally()
     handlers: list[logging.Handler] = [console, tally]
     if log_path:
         handlers.append(logging.FileHandler(log_path, mode="w"))
-    logging.basicConfig(level=logging.INFO, handlers=handlers, force=True,
-                        format="%(asctime)s %(name)s %(levelname)s %(message)s")
+    form = logging.Formatter("%(asctime)s %(name)s %(levelname)s %(message)s")
+    for handler in handlers_before:
+        root.removeHandler(handler)
+    for handler in handlers:
+        handler.setFormatter(form)
+        root.addHandler(handler)
+    root.setLevel(logging.INFO)
     logger = logging.getLogger("roughgear")
     try:
         yield logger
-        where = f"each run in {log_path}" if log_path else "each run at INFO"
-        for what, count in sorted(tally.counts.items()):
-            logger.warning("%s in %d run%s of this job (%s)", what, count, "" if count == 1 else "s", where)
     except Exception:
         logger.exception("job failed")
         raise
     finally:
+        where = f"each run in {log_path}" if log_path else "each run at INFO"
+        for what, count in sorted(tally.counts.items()):
+            logger.warning("%s in %d run%s of this job (%s)", what, count, "" if count == 1 else "s", where)
         for handler in handlers:
             root.removeHandler(handler)
             handler.close()
-        root.handlers[:] = before[0]
-        root.setLevel(before[1])
+        for handler in handlers_before:
+            root.addHandler(handler)
+        root.setLevel(level_before)

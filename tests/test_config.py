@@ -849,24 +849,28 @@ def _schema_keys(node, path=()):
 
 def test_every_key_of_the_schema_is_documented_in_the_config_readme():
     """config/README.md is the user's reference of the study file: each key the schema
-    allows appears there in code type (alone or in a dotted path such as
-    ``lambda_c.model``); a key added to the schema without a line there fails."""
+    allows is in code type in the first cell of a table row of its section's table (alone,
+    or as a part of a dotted path such as ``lambda_c.model``, or as the section's own
+    dotted path: ``contact.flanks`` in the models' table); a key added to the schema
+    without a row there fails."""
     from roughgear.config import load_schema
 
-    readme = (ROOT / "config" / "README.md").read_text(encoding="utf-8")
-    documented = {word for span in re.findall(r"`([^`]*)`", readme)
-                  for word in re.findall(r"[A-Za-z_][A-Za-z0-9_]*", span)}
+    documented = {(section, word) for (section, key) in _readme_rows()
+                  for word in re.findall(r"[A-Za-z_][A-Za-z0-9_]*", key)}
     keys = list(_schema_keys(load_schema(SCHEMA)))
     assert len(keys) > 200
-    missing = [".".join(path) for path in keys if path[-1] not in documented]
-    assert not missing, f"schema keys without a line in config/README.md: {missing}"
+    missing = [".".join(path) for path in keys
+               if ("" if len(path) == 1 else path[0], path[-1]) not in documented]
+    assert not missing, f"schema keys without a row in config/README.md: {missing}"
 
 
-def _readme_defaults() -> dict[tuple[str, str], list[tuple[int, str]]]:
+def _readme_rows() -> dict[tuple[str, str], list[tuple[int, str | None]]]:
     """config/README.md's tables: (section, key in code type in a row's first cell) -> (line,
-    the row's cell under the header ``default``). A table's sections are the names in code
-    type of the heading above it (their first dotted part; none under "Top level")."""
-    rows: dict[tuple[str, str], list[tuple[int, str]]] = {}
+    the row's cell under the header ``default``, None where the table has none). A table's
+    sections are the names in code type of the heading above it (their first dotted part;
+    none under "Top level"); a dotted key ``contact.flanks`` is also one of section
+    ``contact``."""
+    rows: dict[tuple[str, str], list[tuple[int, str | None]]] = {}
     column, sections, fenced = None, {""}, False
     lines = (ROOT / "config" / "README.md").read_text(encoding="utf-8").splitlines()
     for number, line in enumerate(lines, start=1):
@@ -880,12 +884,13 @@ def _readme_defaults() -> dict[tuple[str, str], list[tuple[int, str]]]:
             column = None
             continue
         cells = [cell.strip() for cell in line.strip().strip("|").split("|")]
-        if "default" in cells and "key" in cells[0]:
-            column = cells.index("default")
-        elif column is not None and len(cells) > column and not set(line) <= set("|-: "):
+        if column is None:  # the header
+            column = cells.index("default") if "default" in cells else -1
+        elif not set(line) <= set("|-: "):
             for key in re.findall(r"`([^`]+)`", cells[0]):
-                for section in sections:
-                    rows.setdefault((section, key), []).append((number, cells[column]))
+                for section in sections | ({key.split(".")[0]} if "." in key else set()):
+                    cell = cells[column] if 0 <= column < len(cells) else None
+                    rows.setdefault((section, key), []).append((number, cell))
     return rows
 
 
@@ -903,14 +908,21 @@ def _schema_defaults(node, path=()):
 
 
 def _states(value, cell: str) -> bool:
+    """Whether a default cell states ``value``: one of its comma-separated values, remarks in
+    parentheses left out (``null (the first point; config/config.yaml: op2)`` states null,
+    not ``op2``), numbers in any notation."""
+    while re.search(r"\([^()]*\)", cell):
+        cell = re.sub(r"\([^()]*\)", "", cell)
+    tokens = [token.strip().strip("`").strip().strip("\"'") for token in cell.split(",")]
     if value is None:
-        return "null" in cell or "none" in cell
+        return any(token in ("null", "none") for token in tokens)
     if isinstance(value, bool):
-        return ("true" if value else "false") in cell.lower()
+        return ("true" if value else "false") in tokens
     if isinstance(value, (int, float)):
-        numbers = [float(n) for n in re.findall(r"-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?", cell.replace(" ", ""))]
+        numbers = [float(n) for token in tokens
+                   for n in re.findall(r"^-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?", token.replace(" ", ""))]
         return any(np.isclose(n, value, rtol=1e-9, atol=0.0) for n in numbers)
-    return value in cell
+    return value in tokens
 
 
 def test_the_config_readme_states_the_schema_s_defaults():
@@ -920,14 +932,15 @@ def test_the_config_readme_states_the_schema_s_defaults():
     reference fails (`dynamics.figure_operating_point` said `op2`, the schema's null)."""
     from roughgear.config import load_schema
 
-    rows = _readme_defaults()
+    rows = _readme_rows()
     checked, wrong = 0, []
     for path, default in _schema_defaults(load_schema(SCHEMA)):
         # the section's table, the key alone or as the tail of its dotted path
         section, rest = ("", list(path)) if len(path) == 1 else (path[0], [p for p in path[1:] if p != "*"])
         tails = [".".join(rest[start:]) for start in range(len(rest))]
-        found = next((rows[section, tail] for tail in tails if (section, tail) in rows), None)
-        if found is None:
+        found = next(([(line, cell) for line, cell in rows[section, tail] if cell is not None]
+                      for tail in tails if (section, tail) in rows), None)
+        if not found:
             continue
         checked += 1
         if not any(_states(default, cell) for _, cell in found):

@@ -91,36 +91,75 @@ def _documented_result_paths():
             if old == "text":
                 continue
             text = line.split("|")[2] if old == "table" and line.count("|") >= 3 else line
-            found += [(name, number, path) for path in re.findall(r"results/[^\s`'\")\],;]+", text)]
+            found += [(name, number, path) for path in re.findall(r"results/(?:\{[^{}\s]*\}|[^\s`'\")\],;{])+", text)]
     return found
+
+
+_PLACEHOLDER = re.compile(r"\{[^{}]*\}|<[^<>]*>|\*|\.\.\.")
+
+
+def _segment_matches(documented: str, pattern: str) -> bool:
+    """A documented path segment (its placeholders ``{x}``, ``<x>``, ``*``, ``...``) against
+    a pattern's segment (its fields ``{x}``): either read as a regular expression matches
+    the other with its placeholders made one letter."""
+    def regex(text: str) -> str:
+        return ".+".join(re.escape(part) for part in _PLACEHOLDER.split(text))
+
+    return bool(re.fullmatch(regex(pattern), _PLACEHOLDER.sub("X", documented))
+                or re.fullmatch(regex(documented), _PLACEHOLDER.sub("X", pattern)))
+
+
+def _in_layout(rest: list[str], patterns: list[list[str]]) -> bool:
+    """Whether segments ``rest`` are a pattern's (or, ending in "", a folder of one)."""
+    folder = bool(rest) and rest[-1] == ""
+    rest = rest[:-1] if folder else rest
+    for pattern in patterns:
+        if len(rest) > len(pattern) or (not folder and len(rest) != len(pattern)):
+            continue
+        if all(_segment_matches(a, b) for a, b in zip(rest, pattern)):
+            return True
+    return not rest  # the run's or the model's folder itself
+
+
+def _expanded(path: str) -> list[str]:
+    """``a/{b,c}/d`` -> ``a/b/d``, ``a/c/d`` (a brace list, not a field)."""
+    match = re.search(r"\{([^{}]*,[^{}]*)\}", path)
+    if not match:
+        return [path]
+    return [expanded for option in match.group(1).split(",")
+            for expanded in _expanded(path[:match.start()] + option.strip() + path[match.end():])]
 
 
 def test_every_result_path_the_documents_name_is_in_the_layout():
     """Each documented path starts in a run (a placeholder or a run the project's configs
-    name), then a model (a placeholder or a model of config/config.yaml) or one of the
-    study's own folders and files of :data:`roughgear.layout.PATTERNS`: the layout before
-    the one tree (``results/surfaces/...``, ``results/variants/...``) is caught."""
+    name), then is a model's file or folder of :data:`roughgear.layout.PATTERNS` (after a
+    placeholder or a model of config/config.yaml) or one of the study's own: the layout
+    before the one tree (``results/surfaces/...``, ``results/variants/...``) and a model's
+    file put in the study's folder (``results/{run}/validation/sensitivity.csv``) fail."""
     import yaml
 
     studies = [ROOT / "config/config.yaml", ROOT / "config/test/config.yaml",
                *sorted((ROOT / "config/examples").glob("*.yaml"))]
     runs = {"{run}", "<run>", "<name>"} | {yaml.safe_load(path.read_text()).get("run") for path in studies}
-    default = yaml.safe_load(studies[0].read_text())
-    models = {"{model}", "<model>", "<name>", "*", *default["models"]}
+    models = {"{model}", "<model>", "<name>", "*", *yaml.safe_load(studies[0].read_text())["models"]}
     # the robustness target's variations are models named after their base (docs/results.md)
-    variation = re.compile(r"\{model\}_(damping|share)\{.*")
-    study_own = {pattern.split("/")[0] for pattern in layout.PATTERNS.values()
-                 if not pattern.startswith("{model}")} | {"report.html", "*"}
+    variation = re.compile(r"\{model\}_(damping|share)")
+    model_patterns = [p.split("/")[1:] for p in layout.PATTERNS.values() if p.startswith("{model}/")]
+    study_patterns = [p.split("/") for p in layout.PATTERNS.values() if not p.startswith("{model}/")]
+    study_patterns.append(["report.html"])
     paths = _documented_result_paths()
     assert len(paths) > 50  # the documents do name them
     wrong = []
-    for name, number, path in paths:
-        parts = path.rstrip(".:").split("/")
-        if len(parts) < 2 or not parts[1]:
-            continue  # results/ itself
-        if parts[1] not in runs:
-            wrong.append(f"{name}:{number}: {path} (run {parts[1]!r})")
-        elif (len(parts) > 2 and parts[2] and parts[2] not in models | study_own
-              and not variation.match(parts[2])):
-            wrong.append(f"{name}:{number}: {path} ({parts[2]!r} is neither a model nor the study's own)")
+    for name, number, documented in paths:
+        for path in _expanded(documented.rstrip(".:")):
+            parts = path.split("/")
+            if len(parts) < 3:
+                continue  # results/ itself
+            if parts[1] not in runs:
+                wrong.append(f"{name}:{number}: {documented} (run {parts[1]!r})")
+            elif parts[2] in models or variation.match(parts[2]):
+                if not _in_layout(parts[3:], model_patterns):
+                    wrong.append(f"{name}:{number}: {documented} (no model file or folder of the layout)")
+            elif not _in_layout(parts[2:], study_patterns):
+                wrong.append(f"{name}:{number}: {documented} (neither a model's nor the study's own)")
     assert not wrong, "\n".join(wrong)

@@ -323,11 +323,17 @@ def test_contact_loss_is_a_line_of_the_run_s_log_and_one_count_of_the_job_s(tmp_
     sys_ = GearSystem(geometry=GEOMETRY, pair_force=profile_linear_table(), torque_driving=50.0)
     speed = natural_frequencies(sys_)[-1] * 60.0 / 35.0
     log = tmp_path / "job.log"
+    root = logging.getLogger()
+    before = (root.handlers[:], root.level)
     with script_logging(str(log)):
         for _ in range(2):
             assert simulate(sys_, speed, mesh_periods_discard=(50, 300), mesh_periods_record=20).contact_loss_steps
         simulate(sys_, 2000.0, mesh_periods_discard=(1, 2), mesh_periods_record=1)  # a fault: no steady state
-    terminal = [line for line in capsys.readouterr().err.splitlines() if " WARNING " in line]
+    # the caller's logging as it was: its own handlers (pytest's), open, and its level
+    assert (root.handlers, root.level) == before
+    terminal = capsys.readouterr().err.splitlines()
+    assert not [line for line in terminal if " INFO " in line or "simulate: contact lost" in line], terminal
+    terminal = [line for line in terminal if " WARNING " in line]
     assert len(terminal) == 2, terminal
     assert "steady-state" in terminal[0]
     assert terminal[1].endswith(f"contact lost (the teeth separated) at some recorded steps in 2 runs of this "
@@ -335,8 +341,26 @@ def test_contact_loss_is_a_line_of_the_run_s_log_and_one_count_of_the_job_s(tmp_
     lines = log.read_text().splitlines()
     assert sum(" INFO simulate: contact lost at " in line for line in lines) == 2
     assert lines[-1] == next(line for line in lines if " WARNING contact lost" in line)
-    # and the caller's logging is as it was (pytest's own handlers)
-    assert not [h for h in logging.getLogger().handlers if getattr(h, "baseFilename", None) == str(log)]
+
+
+def test_a_failed_job_still_says_its_tally_and_leaves_the_caller_s_handlers_open(tmp_path, capsys):
+    from roughgear.errors import TALLY
+    from roughgear.scripting import script_logging
+
+    mine = logging.FileHandler(tmp_path / "caller.log", mode="w")
+    root = logging.getLogger()
+    root.addHandler(mine)
+    try:
+        with pytest.raises(RuntimeError), script_logging(str(tmp_path / "job.log")) as log:
+            log.info("a run", extra={TALLY: "something of a run"})
+            raise RuntimeError("the job failed")
+        logging.getLogger("roughgear").warning("after the job")
+    finally:
+        root.removeHandler(mine)
+        mine.close()
+    terminal = capsys.readouterr().err
+    assert "job failed" in terminal and "something of a run in 1 run of this job" in terminal
+    assert "after the job" in (tmp_path / "caller.log").read_text()
 
 
 def test_steady_state_criterion():
