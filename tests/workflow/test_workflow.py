@@ -164,7 +164,7 @@ def test_changing_one_grade_reruns_its_chain_the_dynamics_and_the_gathers(comple
 # one output of each stage that computes numbers from a seed (the gathers only copy them)
 RERUN_PATTERNS = ("test/paper/surfaces/grade5/seed1.nc", "test/paper/asperities/grade6/seed0.nc",
                   "test/paper/contact/grade7/seed1.nc", "test/paper/mesh/grade5/seed0.nc",
-                  "test/paper/dynamics/op2.nc", "test/paper/maps/parts/*/seed1.nc",
+                  "test/paper/dynamics/op2.nc", "test/paper/maps/parts/D1/seed1.nc",
                   "test/paper/maps/sensitivity/batch0.nc", "test/validation/table2.csv",
                   # the complete model's two-flank surface, the deviations and runs with them
                   "test/complete/two_flank/grade7/seed0.nc", "test/complete_deviations/deviations/grade5/seed0.nc",
