@@ -139,7 +139,7 @@ def _shifted_means(deflection: NDArray[np.float64], force: NDArray[np.float64],
 
     Formed by the compiled walk of :func:`roughgear._face_compiled.shifted_means` (each
     slice's node cell found by walking down the grid, the slices' weights on a node summed
-    before the node's row is added once): 64 classes of the default grids in 0.05 s, where
+    before the node's row is added once): 64 classes of the default grids in 0.035 s, where
     the dense matrix product with the interpolation weights took 0.16 s. A class whose gaps
     are all 0 (a uniform face) takes the table itself, bit for bit.
     """
