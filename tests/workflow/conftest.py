@@ -1,6 +1,8 @@
 """Fixtures that run the Snakemake workflow in a throw-away copy of the project."""
 
+import contextlib
 import dataclasses
+import io
 import json
 import os
 import re
@@ -55,13 +57,61 @@ def copy_env(workdir: Path) -> dict[str, str]:
     return env
 
 
+def _starts_no_job(args: tuple[str, ...]) -> bool:
+    """Whether a command line only plans (``-n``/``--dry-run``), reports or lints: no job."""
+    return any(arg in ("-n", "--dry-run", "--dryrun", "--report", "--lint") for arg in args)
+
+
+def _snakemake_in_process(workdir: Path, args: tuple[str, ...]) -> subprocess.CompletedProcess:
+    """Snakemake's command line (``snakemake.cli.main`` less its ``sys.exit``) in this process,
+    in ``workdir``, with ``sys.argv`` as a ``snakemake`` process would have it (the Snakefile
+    reads its targets from it) and stdout and stderr captured."""
+    from snakemake.cli import args_to_api, parse_args
+    from snakemake.exceptions import print_exception
+
+    out, err = io.StringIO(), io.StringIO()
+    argv, cwd = sys.argv, os.getcwd()
+    with _IN_PROCESS:
+        try:
+            sys.argv = ["snakemake", *args]
+            os.chdir(workdir)
+            with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+                try:
+                    parser, parsed = parse_args(list(args))
+                    code = 0 if args_to_api(parsed, parser) else 1
+                except SystemExit as stop:  # the argument parser's refusal
+                    code = stop.code if isinstance(stop.code, int) else 1
+                except Exception as error:  # noqa: BLE001 - as snakemake.cli.main reports it
+                    print_exception(error)
+                    code = 1
+        finally:
+            os.chdir(cwd)
+            sys.argv = argv
+    return subprocess.CompletedProcess(["snakemake", *args], code, out.getvalue(), err.getvalue())
+
+
+#: one in-process Snakemake at a time (it changes the working directory and sys.argv)
+_IN_PROCESS = threading.Lock()
+
+
 def snakemake(workdir: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
-    """Run ``python -m snakemake`` in ``workdir``; the package is imported from the copy."""
-    env = copy_env(workdir)
-    result = subprocess.run(
-        [sys.executable, "-m", "snakemake", *args], cwd=workdir, env=env,
-        capture_output=True, text=True, timeout=900,
-    )
+    """Run Snakemake in ``workdir`` with the command line ``args``.
+
+    A run that executes jobs is a ``python -m snakemake`` process whose jobs import the
+    package from the copy. A dry run (``-n``), a report or a lint runs in this process,
+    through Snakemake's own command-line entry, as Snakemake's test suite runs it: it starts
+    no job, and a new process would spend 1.5-2 s of a plan's 2-3 s on the interpreter and
+    Snakemake's imports. The Snakefile then imports the package this process has (the same
+    sources as the copy's: a test that edits a module of the copy appends to it and asks what
+    the code stamps, read from the copy's files, plan again).
+    """
+    if _starts_no_job(args):
+        result = _snakemake_in_process(workdir, args)
+    else:
+        result = subprocess.run(
+            [sys.executable, "-m", "snakemake", *args], cwd=workdir, env=copy_env(workdir),
+            capture_output=True, text=True, timeout=900,
+        )
     if check and result.returncode != 0:
         raise AssertionError(f"snakemake {' '.join(args)} failed:\n{result.stdout}\n{result.stderr}")
     return result

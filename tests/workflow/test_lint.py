@@ -2,18 +2,16 @@
 
 import shutil
 import subprocess
-import sys
 
 import pytest
 
-from .conftest import ROOT
+from .conftest import ROOT, snakemake
 
 pytestmark = pytest.mark.workflow
 
 
 def test_snakemake_lint_is_clean():
-    result = subprocess.run([sys.executable, "-m", "snakemake", "--lint"], cwd=ROOT,
-                            capture_output=True, text=True, timeout=300)
+    result = snakemake(ROOT, "--lint", check=False)
     assert result.returncode == 0, result.stdout + result.stderr
 
 
