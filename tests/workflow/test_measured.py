@@ -32,12 +32,21 @@ def write_scan(path, n=160, seed=4):
     Topography(z.T, (n * SPACING, n * SPACING), unit="m", periodic=False).to_x3p(str(path))
 
 
-def measured_config(workdir, file="data/scan.x3p"):
+def measured_config(workdir, file="data/scan.x3p", run=None):
+    """The test profile with the scan as one more surface, written beside it; with ``run``,
+    a study of that name whose one model (the paper's) runs the scan alone."""
     config = yaml.safe_load(TEST_CONFIG.read_text())
     # an accuracy grade: the face-lead model takes its misalignment from it
     config["surfaces"]["scan"] = {"topography": {"file": file}, "grid_points": 128, "accuracy_grade": 6}
-    (workdir / "measured.yaml").write_text(yaml.safe_dump(config))
-    return "measured.yaml"
+    name = "with_scan.yaml"
+    if run is not None:
+        config["run"] = run
+        config["models"] = {"paper": {"scope": {"surfaces": ["scan"]}}}
+        for key in ("maps", "sensitivity", "bem"):
+            config[key] = {**config.get(key, {}), "enabled": False}
+        name = f"{run}.yaml"
+    (workdir / name).write_text(yaml.safe_dump(config))
+    return name
 
 
 def _job_inputs(dry_run_stdout: str, rule: str) -> set[str]:
@@ -51,9 +60,9 @@ def test_measured_surface_runs_through_every_stage(completed_run, tmp_path):
     workdir = tmp_path / "run"
     shutil.copytree(completed_run, workdir, symlinks=True)
     write_scan(workdir / "data" / "scan.x3p")
-    configfile = measured_config(workdir)
+    added = measured_config(workdir)
 
-    dry = snakemake(workdir, "-n", "--cores", "2", "--configfile", configfile)
+    dry = snakemake(workdir, "-n", "--cores", "2", "--configfile", added)
     planned = planned_outputs(dry.stdout)
     # the new surface's chain and the gathers that read every grade; no other grade's chain
     # reruns (its dynamics files do: one job per operating point runs every realisation)
@@ -67,44 +76,50 @@ def test_measured_surface_runs_through_every_stage(completed_run, tmp_path):
     assert {"results/test/paper/surfaces/scan/seed0.nc", "results/test/paper/asperities/scan/seed0.nc"} \
         <= database_inputs, sorted(database_inputs)
 
-    # the scan's chain and the gather this test reads (the figures that redraw with it are
-    # the same plotting calls as every grade's, tested on the session run; the database
-    # job's own run, on the session run)
-    snakemake(workdir, "results/test/paper/dynamics/summary.nc", "--cores", "2", "--configfile", configfile)
-    surface = xr.open_dataset(workdir / "results/test/paper/surfaces/scan/seed0.nc")
+    # the scan's chain to the gather this test reads, run as a study of its own whose one
+    # model runs the scan alone: the same jobs of the scan as in the study above, without
+    # the dynamics of every grade again (the figures that redraw with it are the same
+    # plotting calls as every grade's, tested on the session run; the database job's own
+    # run, on the session run)
+    run = "results/measured/paper"
+    alone = measured_config(workdir, run="measured")
+    snakemake(workdir, f"{run}/dynamics/summary.nc", "--cores", "2", "--configfile", alone)
+    surface = xr.open_dataset(workdir / f"{run}/surfaces/scan/seed0.nc")
     assert surface.attrs["source"] == f"scan.x3p sha256:{file_checksum(workdir / 'data/scan.x3p')}"
     assert surface["height"].shape == (128, 128)  # the scan's grid_points, cropped from 160
     assert surface.attrs["sample_length"] == pytest.approx(127 * SPACING)
     # the fit's accuracy is tested in tests/test_topography.py (256 x 256, four realisations);
     # one realisation at 128 x 128 scatters by up to 0.16 in D3
     assert 2.0 < surface.attrs["fractal_dimension"] < 3.0
-    assert not list((workdir / "results/test/paper/surfaces/scan").glob("seed1*"))  # one realisation
+    assert not list((workdir / f"{run}/surfaces/scan").glob("seed1*"))  # one realisation
     # the measured surface's file is CF-1.11 (the session run has no measured surface)
     from tests.workflow.test_cf_conformance import cf_findings
 
-    assert cf_findings(workdir / "results/test/paper/surfaces/scan/seed0.nc") == []
-    contact = xr.open_dataset(workdir / "results/test/paper/contact/scan/seed0.nc")
+    assert cf_findings(workdir / f"{run}/surfaces/scan/seed0.nc") == []
+    contact = xr.open_dataset(workdir / f"{run}/contact/scan/seed0.nc")
     assert contact.attrs["fractal_dimension"] == surface.attrs["fractal_dimension"]
     assert np.all(np.diff(contact["load"].sel(model="proposed").values) >= 0)
     from roughgear.stages.dynamics import runs_of
 
-    runs = [run for run in runs_of(xr.open_dataset(workdir / "results/test/paper/dynamics/op1.nc"))
-            if run.attrs["surface"] == "scan"]
+    runs = [record for record in runs_of(xr.open_dataset(workdir / f"{run}/dynamics/op1.nc"))
+            if record.attrs["surface"] == "scan"]
     assert runs, "no dynamics of the measured surface"
-    summary = xr.open_dataset(workdir / "results/test/paper/dynamics/summary.nc")
+    summary = xr.open_dataset(workdir / f"{run}/dynamics/summary.nc")
     assert "scan" in [str(s) for s in summary["surface"].values]
     from roughgear.database import surfaces_table
 
-    with xr.open_dataset(workdir / "results/test/paper/asperities/scan/seed0.nc") as catalogue:
+    with xr.open_dataset(workdir / f"{run}/asperities/scan/seed0.nc") as catalogue:
         surfaces = surfaces_table([surface], [catalogue], "paper")  # the database job's table of them
     assert list(surfaces["surface"]) == ["scan"] and list(surfaces["source"]) == [surface.attrs["source"]]
     assert int(surfaces["n_asperities"].iloc[0]) == catalogue.attrs["n_asperities"] > 0
 
-    # editing the file reruns its chain (its checksum is a parameter and it is an input)
+    # editing the file reruns its chain (its checksum is a parameter and it is an input),
+    # in either study, and no grade's
     write_scan(workdir / "data" / "scan.x3p", seed=5)
-    planned = planned_outputs(snakemake(workdir, "-n", "--cores", "2", "--configfile", configfile).stdout)
-    assert "results/test/paper/surfaces/scan/seed0.nc" in planned
-    assert not any("/surfaces/grade" in p for p in planned)
+    for configfile, prefix in ((added, "results/test/paper"), (alone, run)):
+        planned = planned_outputs(snakemake(workdir, "-n", "--configfile", configfile).stdout)
+        assert f"{prefix}/surfaces/scan/seed0.nc" in planned
+        assert not any("/surfaces/grade" in p for p in planned)
 
 
 # A missing or unreadable topography file is refused before any job: tests/test_config.py (REFUSALS).
