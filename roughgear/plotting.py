@@ -43,6 +43,12 @@ def _save(fig: plt.Figure, path: str | Path, w_pad: float | None = None) -> None
     """Lay ``fig`` out tightly (``w_pad``: extra width between panels, in font sizes: room
     for the labels of secondary axes, which the layout does not count) and write it."""
     fig.tight_layout(w_pad=w_pad)
+    # tight_layout leaves a placeholder layout engine on the figure, and savefig renders a
+    # figure with any engine once more before the real draw (a whole PNG into memory, 15 %
+    # of a Fig. 14 save); the layout is done, so the figure keeps none: the same pixels.
+    # (None means no engine unless the rc asks for one: here it does not.)
+    with matplotlib.rc_context({"figure.autolayout": False, "figure.constrained_layout.use": False}):
+        fig.set_layout_engine(None)
     atomic_path(path, lambda tmp: fig.savefig(tmp, format="png", dpi=120))
     plt.close(fig)
 
