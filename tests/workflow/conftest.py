@@ -12,6 +12,7 @@ import subprocess
 import sys
 import threading
 import time
+import traceback
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -65,12 +66,19 @@ def _starts_no_job(args: tuple[str, ...]) -> bool:
 def _snakemake_in_process(workdir: Path, args: tuple[str, ...]) -> subprocess.CompletedProcess:
     """Snakemake's command line (``snakemake.cli.main`` less its ``sys.exit``) in this process,
     in ``workdir``, with ``sys.argv`` as a ``snakemake`` process would have it (the Snakefile
-    reads its targets from it) and stdout and stderr captured."""
+    reads its targets from it) and stdout and stderr captured.
+
+    What a process would print on its way out is printed to the captured stderr: the message
+    of a ``sys.exit`` (the Snakefile's refusals, the argument parser's) and an exception's
+    traceback. What Snakemake leaves on the process is put back: its scheduler's SIGTERM
+    handler (a dry run builds one too; left in place, the test process would ignore
+    SIGTERM), ``sys.path`` (it puts the workflow's folders first) and the working directory.
+    """
     from snakemake.cli import args_to_api, parse_args
-    from snakemake.exceptions import print_exception
 
     out, err = io.StringIO(), io.StringIO()
-    argv, cwd = sys.argv, os.getcwd()
+    argv, cwd, path = sys.argv, os.getcwd(), list(sys.path)
+    on_term = signal.getsignal(signal.SIGTERM)
     with _IN_PROCESS:
         try:
             sys.argv = ["snakemake", *args]
@@ -79,14 +87,19 @@ def _snakemake_in_process(workdir: Path, args: tuple[str, ...]) -> subprocess.Co
                 try:
                     parser, parsed = parse_args(list(args))
                     code = 0 if args_to_api(parsed, parser) else 1
-                except SystemExit as stop:  # the argument parser's refusal
-                    code = stop.code if isinstance(stop.code, int) else 1
-                except Exception as error:  # noqa: BLE001 - as snakemake.cli.main reports it
-                    print_exception(error)
+                except SystemExit as stop:  # a refusal: as the interpreter reports sys.exit(x)
+                    code = stop.code if isinstance(stop.code, int) else 0 if stop.code is None else 1
+                    if stop.code is not None and not isinstance(stop.code, int):
+                        print(stop.code, file=sys.stderr)
+                except Exception:  # noqa: BLE001 - snakemake.cli.main prints it and exits 1
+                    traceback.print_exc(file=sys.stderr)
                     code = 1
         finally:
             os.chdir(cwd)
             sys.argv = argv
+            sys.path[:] = path
+            if on_term is not None:
+                signal.signal(signal.SIGTERM, on_term)
     return subprocess.CompletedProcess(["snakemake", *args], code, out.getvalue(), err.getvalue())
 
 

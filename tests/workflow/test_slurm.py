@@ -25,7 +25,7 @@ SCRIPT = ROOT / "tests" / "slurm" / "local_slurm.sh"
 # round of jobs costs 15-25 s of waiting). Needing no earlier stage, the test runs from a
 # fresh copy beside the session's run rather than after it: most of its half minute is
 # waiting on the scheduler, which then overlaps the run's work instead of adding to the
-# suite's time after it. The reference is the session run's own files of the two jobs
+# suite's time after it
 TARGETS = ("results/test/paper/surfaces/grade5/seed0.nc", "results/test/complete_deviations/deviations/grade5/seed0.nc")
 
 
@@ -57,16 +57,17 @@ def local_slurm(tmp_path_factory):
     subprocess.run(["bash", str(SCRIPT), "stop", str(state)], timeout=120, check=True)
 
 
-def test_slurm_executor_reproduces_the_local_results(local_slurm, tmp_path, request):
-    """The two jobs through SLURM, from a fresh copy, write the files the session's local
-    run wrote (asked for only once the cluster's jobs are done, so the wait for the cluster
-    overlaps the session run's work)."""
-    cluster = copy_project(tmp_path)
-    shutil.copy2(TEST_CONFIG, cluster / "study.yaml")
-    run = snakemake(cluster, *TARGETS, "--workflow-profile", "profiles/slurm-local", "--configfile", "study.yaml")
+def test_slurm_executor_reproduces_the_local_results(local_slurm, tmp_path):
+    runs = {}
+    for name in ("local", "cluster"):
+        (tmp_path / name).mkdir()
+        runs[name] = copy_project(tmp_path / name)
+        shutil.copy2(TEST_CONFIG, runs[name] / "study.yaml")
+    snakemake(runs["local"], *TARGETS, "--cores", "2", "--configfile", "study.yaml")
+    run = snakemake(runs["cluster"], *TARGETS, "--workflow-profile", "profiles/slurm-local", "--configfile",
+                    "study.yaml")
     submitted = (run.stdout + run.stderr).count("has been submitted with SLURM jobid")
     assert submitted == len(TARGETS), "the jobs did not run through SLURM"
-    local = request.getfixturevalue("completed_run")
     for target in TARGETS:
-        with xr.open_dataset(local / target) as first, xr.open_dataset(cluster / target) as second:
-            xr.testing.assert_identical(first.load(), second.load())
+        with xr.open_dataset(runs["local"] / target) as local, xr.open_dataset(runs["cluster"] / target) as cluster:
+            xr.testing.assert_identical(local.load(), cluster.load())
