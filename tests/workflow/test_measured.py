@@ -34,14 +34,15 @@ def write_scan(path, n=160, seed=4):
 
 def measured_config(workdir, file="data/scan.x3p", run=None):
     """The test profile with the scan as one more surface, written beside it; with ``run``,
-    a study of that name whose one model (the paper's) runs the scan alone."""
+    a study of that name whose one model (the paper's) runs the scan and one realisation of
+    one W-M grade."""
     config = yaml.safe_load(TEST_CONFIG.read_text())
     # an accuracy grade: the face-lead model takes its misalignment from it
     config["surfaces"]["scan"] = {"topography": {"file": file}, "grid_points": 128, "accuracy_grade": 6}
     name = "with_scan.yaml"
     if run is not None:
         config["run"] = run
-        config["models"] = {"paper": {"scope": {"surfaces": ["scan"]}}}
+        config["models"] = {"paper": {"scope": {"surfaces": ["grade5", "scan"], "seeds": [0]}}}
         for key in ("maps", "sensitivity", "bem"):
             config[key] = {**config.get(key, {}), "enabled": False}
         name = f"{run}.yaml"
@@ -77,10 +78,10 @@ def test_measured_surface_runs_through_every_stage(completed_run, tmp_path):
         <= database_inputs, sorted(database_inputs)
 
     # the scan's chain to the gather this test reads, run as a study of its own whose one
-    # model runs the scan alone: the same jobs of the scan as in the study above, without
-    # the dynamics of every grade again (the figures that redraw with it are the same
-    # plotting calls as every grade's, tested on the session run; the database job's own
-    # run, on the session run)
+    # model runs the scan beside one realisation of one grade: the same jobs of the scan as
+    # in the study above, without every grade's dynamics again (the figures that redraw
+    # with it are the same plotting calls as every grade's, tested on the session run; the
+    # database job's own run, on the session run)
     run = "results/measured/paper"
     alone = measured_config(workdir, run="measured")
     snakemake(workdir, f"{run}/dynamics/summary.nc", "--cores", "2", "--configfile", alone)
@@ -101,11 +102,11 @@ def test_measured_surface_runs_through_every_stage(completed_run, tmp_path):
     assert np.all(np.diff(contact["load"].sel(model="proposed").values) >= 0)
     from roughgear.stages.dynamics import runs_of
 
-    runs = [record for record in runs_of(xr.open_dataset(workdir / f"{run}/dynamics/op1.nc"))
-            if record.attrs["surface"] == "scan"]
-    assert runs, "no dynamics of the measured surface"
+    # a measured realisation stacks with a W-M one in the dynamics files and their summary
+    runs = runs_of(xr.open_dataset(workdir / f"{run}/dynamics/op1.nc"))
+    assert sorted(record.attrs["surface"] for record in runs) == ["grade5", "scan"]
     summary = xr.open_dataset(workdir / f"{run}/dynamics/summary.nc")
-    assert "scan" in [str(s) for s in summary["surface"].values]
+    assert sorted(str(s) for s in summary["surface"].values) == ["grade5", "scan"]
     from roughgear.database import surfaces_table
 
     with xr.open_dataset(workdir / f"{run}/asperities/scan/seed0.nc") as catalogue:
@@ -113,13 +114,14 @@ def test_measured_surface_runs_through_every_stage(completed_run, tmp_path):
     assert list(surfaces["surface"]) == ["scan"] and list(surfaces["source"]) == [surface.attrs["source"]]
     assert int(surfaces["n_asperities"].iloc[0]) == catalogue.attrs["n_asperities"] > 0
 
-    # editing the file reruns its chain (its checksum is a parameter and it is an input),
-    # in either study, and no grade's
+    # editing the file reruns the scan's finished chain (its checksum is a parameter and it
+    # is an input), and not the grade's beside it
+    target = f"{run}/dynamics/summary.nc"
+    assert planned_outputs(snakemake(workdir, "-n", target, "--configfile", alone).stdout) == set()
     write_scan(workdir / "data" / "scan.x3p", seed=5)
-    for configfile, prefix in ((added, "results/test/paper"), (alone, run)):
-        planned = planned_outputs(snakemake(workdir, "-n", "--configfile", configfile).stdout)
-        assert f"{prefix}/surfaces/scan/seed0.nc" in planned
-        assert not any("/surfaces/grade" in p for p in planned)
+    planned = planned_outputs(snakemake(workdir, "-n", target, "--configfile", alone).stdout)
+    assert {f"{run}/surfaces/scan/seed0.nc", f"{run}/contact/scan/seed0.nc", target} <= planned, sorted(planned)
+    assert not any("/grade5/" in p for p in planned), sorted(planned)
 
 
 # A missing or unreadable topography file is refused before any job: tests/test_config.py (REFUSALS).
