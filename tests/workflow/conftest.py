@@ -114,9 +114,9 @@ def snakemake(workdir: Path, *args: str, check: bool = True) -> subprocess.Compl
     package from the copy. A dry run (``-n``), a report or a lint runs in this process,
     through the functions ``python -m snakemake`` runs (``snakemake.cli.parse_args`` and
     ``args_to_api``): it starts no job, and a new process would spend 1.5-2 s of a plan's
-    2-3 s on the interpreter and Snakemake's imports. The Snakefile then imports the package this process has (the same
-    sources as the copy's: a test that edits a module of the copy appends to it and asks what
-    the code stamps, read from the copy's files, plan again).
+    2-3 s on the interpreter and Snakemake's imports. The Snakefile then imports the package
+    this process has (the same sources as the copy's: a test that edits a module of the copy
+    appends to it and asks what the code stamps, read from the copy's files, plan again).
     """
     if _starts_no_job(args):
         result = _snakemake_in_process(workdir, args)
