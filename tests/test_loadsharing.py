@@ -35,7 +35,9 @@ def hertz_like_table(n_s: int = 41, n_d: int = 300, *, zero_row: bool = False, e
     rng = np.random.default_rng(7)
     position = np.linspace(GEOMETRY.s_A, GEOMETRY.s_E, n_s)
     deflection = np.concatenate([[0.0], np.geomspace(1e-8, 3e-5, n_d - 1)])
-    c = 2e16 * 3e-5 ** (1.5 - exponent) * (1.0 + 0.3 * np.sin(np.pi * (position - GEOMETRY.s_A) / (GEOMETRY.s_E - GEOMETRY.s_A)))
+    # the same force at the largest deflection for every exponent
+    shape = 1.0 + 0.3 * np.sin(np.pi * (position - GEOMETRY.s_A) / (GEOMETRY.s_E - GEOMETRY.s_A))
+    c = 2e16 * 3e-5 ** (1.5 - exponent) * shape
     force = c[:, None] * deflection[None, :] ** exponent * (1.0 + 1e-3 * rng.random((n_s, 1)))
     if zero_row:
         force[-1] = 0.0  # a relieved tip: the last row carries nothing

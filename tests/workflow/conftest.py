@@ -63,6 +63,10 @@ def _starts_no_job(args: tuple[str, ...]) -> bool:
     return any(arg in ("-n", "--dry-run", "--dryrun", "--report", "--lint") for arg in args)
 
 
+#: one in-process Snakemake at a time (it changes the working directory and sys.argv)
+_IN_PROCESS = threading.Lock()
+
+
 def _snakemake_in_process(workdir: Path, args: tuple[str, ...]) -> subprocess.CompletedProcess:
     """Snakemake's command line (``snakemake.cli.main`` less its ``sys.exit``) in this process,
     in ``workdir``, with ``sys.argv`` as a ``snakemake`` process would have it (the Snakefile
@@ -88,9 +92,11 @@ def _snakemake_in_process(workdir: Path, args: tuple[str, ...]) -> subprocess.Co
                     parser, parsed = parse_args(list(args))
                     code = 0 if args_to_api(parsed, parser) else 1
                 except SystemExit as stop:  # a refusal: as the interpreter reports sys.exit(x)
-                    code = stop.code if isinstance(stop.code, int) else 0 if stop.code is None else 1
-                    if stop.code is not None and not isinstance(stop.code, int):
+                    if stop.code is None or isinstance(stop.code, int):
+                        code = stop.code or 0
+                    else:  # a message: printed, exit status 1
                         print(stop.code, file=sys.stderr)
+                        code = 1
                 except Exception:  # noqa: BLE001 - snakemake.cli.main prints it and exits 1
                     traceback.print_exc(file=sys.stderr)
                     code = 1
@@ -101,10 +107,6 @@ def _snakemake_in_process(workdir: Path, args: tuple[str, ...]) -> subprocess.Co
             if on_term is not None:
                 signal.signal(signal.SIGTERM, on_term)
     return subprocess.CompletedProcess(["snakemake", *args], code, out.getvalue(), err.getvalue())
-
-
-#: one in-process Snakemake at a time (it changes the working directory and sys.argv)
-_IN_PROCESS = threading.Lock()
 
 
 def snakemake(workdir: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
