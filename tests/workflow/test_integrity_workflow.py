@@ -14,7 +14,9 @@ from .conftest import planned_outputs, snakemake
 
 pytestmark = pytest.mark.workflow
 
-MAPS = "results/test/paper/maps/fig21.nc"
+# an output of a rule with two (the Sobol indices and their ranking table), whose job and
+# readers (the figure, the database) are remade, and a figure of a rule with three
+GATHER = "results/test/paper/maps/sobol.nc"
 FIGURE = "results/test/paper/figures/fig15_acceleration.png"
 
 
@@ -27,25 +29,27 @@ def _flip(path, where=0.5):
 def test_a_flipped_byte_is_found_and_the_file_remade_by_the_next_run(completed_run, tmp_path):
     workdir = tmp_path / "run"
     shutil.copytree(completed_run, workdir, symlinks=True)
-    with xr.open_dataset(workdir / MAPS) as ds:
+    with xr.open_dataset(workdir / GATHER) as ds:
         clean = ds.load()
     png = (workdir / FIGURE).read_bytes()
-    _flip(workdir / MAPS)
+    _flip(workdir / GATHER)
     _flip(workdir / FIGURE, where=0.9)
 
     dry = snakemake(workdir, "-n", "--configfile", "study.yaml")
     said = [line.removeprefix("roughgear: ") for line in dry.stderr.splitlines() if ": damaged (" in line]
-    assert sorted(line.split(":")[0] for line in said) == sorted([MAPS, FIGURE]), dry.stderr
+    assert sorted(line.split(":")[0] for line in said) == sorted([GATHER, FIGURE]), dry.stderr
     assert all("its job is planned again" in line for line in said)
     planned = planned_outputs(dry.stdout)
     # the two files and what reads them, nothing upstream of them
-    assert {MAPS, FIGURE} <= planned, sorted(planned)
-    assert "results/test/paper/figures/fig21_max_mesh_stiffness_maps.png" in planned
-    assert not any("/surfaces/" in p or "/contact/" in p or "/mesh/" in p for p in planned), sorted(planned)
-    assert (workdir / (MAPS + ".damaged")).exists() and not (workdir / MAPS).exists()
+    assert {GATHER, FIGURE} <= planned, sorted(planned)
+    assert {"results/test/paper/validation/sensitivity_ranking.csv",
+            "results/test/paper/figures/sobol_indices.png"} <= planned, sorted(planned)
+    assert not any(stage in p for stage in ("/surfaces/", "/contact/", "/mesh/", "/maps/fig", "/sensitivity/")
+                   for p in planned), sorted(planned)
+    assert (workdir / (GATHER + ".damaged")).exists() and not (workdir / GATHER).exists()
 
     snakemake(workdir, "-j2", "--configfile", "study.yaml")
-    with xr.open_dataset(workdir / MAPS) as ds:
+    with xr.open_dataset(workdir / GATHER) as ds:
         remade = ds.load()
     for name in clean.variables:
         np.testing.assert_array_equal(remade[name].values, clean[name].values, err_msg=name)
