@@ -4,7 +4,13 @@ The checker (``compliance-checker`` on the package index, in the test extra) run
 priorities (high, medium, low) on one file of each structure the ``config/test`` run writes
 (a structure: the set of variable names and their dimensions; the smallest file of each, as
 files of one structure come from one writer), and on a measured surface
-(tests/workflow/test_measured.py's run). A failed check at any priority fails the test, and
+(tests/workflow/test_measured.py's run). A structure whose file another checked file
+contains whole is left out: every global attribute name and every variable with its
+dimensions, type and attributes (values included) are in the other file, and every name its
+variables' ``coordinates``, ``bounds`` and ``ancillary_variables`` attributes give is a
+variable of its own (so no reference can dangle in it alone). That is the case of the
+models' dynamics files: the paper's, the complete model's and the deviations model's are
+each a part of the face model's, which adds its variables to the same writer's. A failed check at any priority fails the test, and
 so does an exception inside the checker, but one: its monotonicity check of coordinate
 variables takes differences of the values and raises on the string-valued ones (surface,
 model, operating point, ...; the netCDF-4 data model allows them, CF 1.11 section 1.3 asks
@@ -87,24 +93,52 @@ def cf_findings(path: Path) -> list[str]:
     return found
 
 
+#: the attributes by which a variable names other variables of its file (CF 1.11 5, 7.1, 3.4)
+_REFERENCES = ("coordinates", "bounds", "ancillary_variables")
+
+
+def _outline(ds) -> tuple[frozenset, frozenset, bool]:
+    """A file's global attribute names; its variables, each with its dimensions, type and
+    attributes (values as text); and whether every variable its variables name is in it."""
+    variables = frozenset((name, variable.dimensions, str(variable.dtype),
+                           tuple((key, repr(variable.getncattr(key))) for key in sorted(variable.ncattrs())))
+                          for name, variable in ds.variables.items())
+    named = {word for variable in ds.variables.values() for key in _REFERENCES if key in variable.ncattrs()
+             for word in str(variable.getncattr(key)).split()}
+    return frozenset(ds.ncattrs()), variables, named <= set(ds.variables)
+
+
 def one_per_structure(results: Path) -> list[Path]:
     """The smallest netCDF file under ``results`` of each structure (variable names with
-    their dimensions)."""
+    their dimensions), less those another of them contains whole (module docstring)."""
     import netCDF4
 
     chosen: dict[tuple, Path] = {}
+    outlines: dict[Path, tuple[frozenset, frozenset, bool]] = {}
     for path in sorted(results.rglob("*.nc"), key=lambda p: (p.stat().st_size, p.as_posix())):
         with netCDF4.Dataset(path) as ds:
             structure = tuple(sorted((name, variable.dimensions) for name, variable in ds.variables.items()))
-        chosen.setdefault(structure, path)
-    return sorted(chosen.values())
+            if structure not in chosen:
+                chosen[structure] = path
+                outlines[path] = _outline(ds)
+
+    def contained(path: Path) -> bool:
+        names, variables, whole = outlines[path]
+        return whole and any(other != path and names <= outlines[other][0] and variables < outlines[other][1]
+                             for other in outlines)
+
+    return sorted(path for path in chosen.values() if not contained(path))
 
 
 def test_every_structure_the_run_writes_passes_the_cf_checker(completed_run):
     files = one_per_structure(completed_run / "results")
     # every kind of the catalogue but the measured surfaces (below) and the lone run
-    # datasets, several structures of some (test_variables_written.py checks the kinds)
-    assert len(files) >= 20, files
+    # datasets, several structures of some (test_variables_written.py checks the kinds);
+    # the dynamics files of the face model alone, which hold the other models' whole
+    assert len(files) >= 18, files
+    dynamics = [path.relative_to(completed_run / "results").as_posix() for path in files
+                if path.parent.name == "dynamics" and path.name.startswith("op")]
+    assert dynamics == ["test/complete_face/dynamics/op2.nc"], dynamics
     findings = {path.relative_to(completed_run).as_posix(): cf_findings(path) for path in files}
     failed = {name: found for name, found in findings.items() if found}
     assert not failed, "\n".join(f"{name}: {found[:5]}" for name, found in failed.items())
