@@ -1,4 +1,6 @@
-"""A measured topography file in the config runs through every stage of the workflow."""
+"""A measured topography file in the config runs through every stage of the workflow, as a
+second study beside the finished test run in one copy of the project (the two keep their
+results apart)."""
 
 from __future__ import annotations
 
@@ -35,7 +37,7 @@ def write_scan(path, n=160, seed=4):
 def measured_config(workdir, file="data/scan.x3p", run=None):
     """The test profile with the scan as one more surface, written beside it; with ``run``,
     a study of that name whose one model (the paper's) runs the scan and one realisation of
-    one W-M grade."""
+    one W-M grade at one operating point."""
     config = yaml.safe_load(TEST_CONFIG.read_text())
     # an accuracy grade: the face-lead model takes its misalignment from it
     config["surfaces"]["scan"] = {"topography": {"file": file}, "grid_points": 128, "accuracy_grade": 6}
@@ -45,6 +47,8 @@ def measured_config(workdir, file="data/scan.x3p", run=None):
         config["models"] = {"paper": {"scope": {"surfaces": ["grade5", "scan"], "seeds": [0]}}}
         for key in ("maps", "sensitivity", "bem"):
             config[key] = {**config.get(key, {}), "enabled": False}
+        config["operating_points"] = {"op1": config["operating_points"]["op1"]}
+        config["dynamics"] = {**config.get("dynamics", {}), "figure_operating_point": "op1"}
         name = f"{run}.yaml"
     (workdir / name).write_text(yaml.safe_dump(config))
     return name
@@ -57,9 +61,12 @@ def _job_inputs(dry_run_stdout: str, rule: str) -> set[str]:
     return {path.strip() for path in lines[0].split(", ")}
 
 
-def test_measured_surface_runs_through_every_stage(completed_run, tmp_path):
+def test_measured_surface_runs_through_every_stage_as_a_second_study(completed_run, tmp_path):
+    """A measured scan through every stage; and, run as a study of another name in the
+    finished run's copy, the second study keeps its results apart from the first."""
     workdir = tmp_path / "run"
     shutil.copytree(completed_run, workdir, symlinks=True)
+    first = {path: path.read_bytes() for path in (workdir / "results/test").rglob("*") if path.is_file()}
     write_scan(workdir / "data" / "scan.x3p")
     added = measured_config(workdir)
 
@@ -78,13 +85,30 @@ def test_measured_surface_runs_through_every_stage(completed_run, tmp_path):
         <= database_inputs, sorted(database_inputs)
 
     # the scan's chain to the gather this test reads, run as a study of its own whose one
-    # model runs the scan beside one realisation of one grade: the same jobs of the scan as
-    # in the study above, without every grade's dynamics again (the figures that redraw
-    # with it are the same plotting calls as every grade's, tested on the session run; the
-    # database job's own run, on the session run)
+    # model runs the scan beside one realisation of one grade at one operating point: the
+    # same jobs of the scan as in the study above, without every grade's dynamics again
+    # (the figures that redraw with it are the same plotting calls as every grade's, tested
+    # on the session run; the database job's own run, on the session run)
     run = "results/measured/paper"
     alone = measured_config(workdir, run="measured")
     snakemake(workdir, f"{run}/dynamics/summary.nc", "--cores", "2", "--configfile", alone)
+
+    # two studies in one copy: the second wrote under its own prefix only (every stage that
+    # computes from a seed, surface to dynamics), the first's files are as they were, the
+    # same grade and seed in both give the same heights, and what the second did not run
+    # yet it plans under its prefix; the first, asked again, plans nothing
+    written = {path.relative_to(workdir).as_posix() for path in (workdir / "results").rglob("*")
+               if path.is_file() and not path.is_relative_to(workdir / "results/test")}
+    assert {f"{run}/surfaces/grade5/seed0.nc", f"{run}/dynamics/op1.nc"} <= written, sorted(written)
+    assert all(path.startswith("results/measured/") for path in written), sorted(written)
+    assert {path: path.read_bytes() for path in (workdir / "results/test").rglob("*") if path.is_file()} == first
+    with xr.open_dataset(workdir / f"{run}/surfaces/grade5/seed0.nc") as second, \
+            xr.open_dataset(workdir / "results/test/paper/surfaces/grade5/seed0.nc") as one:
+        np.testing.assert_array_equal(second["height"].values, one["height"].values)
+    rest = planned_outputs(snakemake(workdir, "-n", "--configfile", alone).stdout)
+    assert "results/measured/roughgear.sqlite" in rest
+    assert all(path.startswith("results/measured/") for path in rest) and not rest & written, sorted(rest)
+    assert planned_outputs(snakemake(workdir, "-n", "--configfile", "study.yaml").stdout) == set()
     surface = xr.open_dataset(workdir / f"{run}/surfaces/scan/seed0.nc")
     assert surface.attrs["source"] == f"scan.x3p sha256:{file_checksum(workdir / 'data/scan.x3p')}"
     assert surface["height"].shape == (128, 128)  # the scan's grid_points, cropped from 160

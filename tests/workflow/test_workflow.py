@@ -389,46 +389,6 @@ def test_report_builds_when_an_optional_stage_has_not_run_yet(completed_run, tmp
     assert f'"{PAPER}/figures/contact_bem.png": {{"name"' not in html
 
 
-def test_two_differently_named_studies_keep_their_results_apart(completed_run, tmp_path):
-    """A second study in the same copy, another run name and one changed value: it writes
-    under its own prefix and leaves the first run's files as they were.
-
-    Every file the second study's `rule all` plans is under its prefix (the declared
-    outputs of every rule, its database and figures included); it runs one realisation
-    through every stage that computes from a seed (surface to dynamics), not its gathers.
-    """
-    workdir = tmp_path / "run"
-    shutil.copytree(completed_run, workdir, symlinks=True)
-    before = {path: path.read_bytes() for path in (workdir / RUN).rglob("*") if path.is_file()}
-    study = yaml.safe_load(TEST_CONFIG.read_text())
-    study["run"] = "other"
-    # one realisation of one grade, no specimens, maps or BEM: a small study of its own
-    study["models"] = {"paper": {"scope": {"surfaces": ["grade5"], "seeds": [0]}}}
-    study["base_seed"] = 8
-    for key in ("maps", "sensitivity"):
-        study[key] = {**study.get(key, {}), "enabled": False}
-    study["bem"] = {**study.get("bem", {}), "enabled": False}
-    (workdir / "other.yaml").write_text(yaml.safe_dump(study))
-    target = "results/other/paper/dynamics/op1.nc"
-    snakemake(workdir, target, "--cores", "2", "--configfile", "other.yaml")
-    written = {str(path.relative_to(workdir)) for path in (workdir / "results").rglob("*") if path.is_file()
-               and not path.is_relative_to(workdir / RUN)}
-    assert {target, "results/other/paper/surfaces/grade5/seed0.nc"} <= written
-    assert all(path.startswith("results/other/") for path in written), sorted(written)
-    after = {path: path.read_bytes() for path in (workdir / RUN).rglob("*") if path.is_file()}
-    assert after == before  # the first study's files, byte for byte
-    with xr.open_dataset(workdir / "results/other/paper/surfaces/grade5/seed0.nc") as other, \
-            xr.open_dataset(workdir / f"{PAPER}/surfaces/grade5/seed0.nc") as first:
-        assert not np.array_equal(other["height"].values, first["height"].values)  # another base seed
-    # the rest of the second study is under its prefix too, and what it ran it does not plan
-    # again; the first study, asked again, plans nothing
-    planned = planned_outputs(snakemake(workdir, "-n", "--configfile", "other.yaml").stdout)
-    assert "results/other/roughgear.sqlite" in planned
-    assert all(path.startswith("results/other/") for path in planned), sorted(planned)
-    assert not planned & written, sorted(planned & written)
-    assert planned_outputs(snakemake(workdir, "-n", "--configfile", "study.yaml").stdout) == set()
-
-
 def test_installing_the_bem_extra_adds_no_job_to_a_finished_run_and_says_how_to_ask(completed_run, tmp_path):
     """bem.enabled auto: a run finished without the cross-check (its BEM files absent) does
     not get its jobs silently once the library is there; one line names them."""
