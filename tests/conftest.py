@@ -202,12 +202,23 @@ def pytest_terminal_summary(terminalreporter):
 _SESSION_RUN = ("completed_run", "killed_run")
 
 
+def _waits(item) -> bool:
+    """Whether ``item`` waits for the session's workflow run."""
+    return item.get_closest_marker("session_run") is not None or any(name in item.fixturenames
+                                                                      for name in _SESSION_RUN)
+
+
 def pytest_collection_modifyitems(session, config, items):
     """The tests that wait for the session's workflow run after every other test (each
     group in collection order): under pytest-xdist a worker blocked in such a test's set-up
     holds the tests queued behind it, so the refusals, the lint and the unit tests that
     come after a waiting test in file order would idle a core while the run is going. A
     test that asks for the run late (``request.getfixturevalue``, after work of its own)
-    says so with the ``session_run`` mark."""
-    items[:] = sorted(items, key=lambda item: item.get_closest_marker("session_run") is not None
-                      or any(name in item.fixturenames for name in _SESSION_RUN))
+    says so with the ``session_run`` mark.
+
+    Among the waiting tests the long ones (``after_run_long``: 10-25 s each, most of them
+    Snakemake runs on a copy of the finished run) come first, so that the short ones fill
+    in beside them on the other worker instead of one long test running alone at the end
+    (the last minute of the suite is these tests on both workers)."""
+    items[:] = sorted(items, key=lambda item: (_waits(item), _waits(item)
+                                               and item.get_closest_marker("after_run_long") is None))

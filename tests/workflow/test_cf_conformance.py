@@ -130,6 +130,7 @@ def one_per_structure(results: Path) -> list[Path]:
     return sorted(path for path in chosen.values() if not contained(path))
 
 
+@pytest.mark.after_run_long
 def test_every_structure_the_run_writes_passes_the_cf_checker(completed_run):
     files = one_per_structure(completed_run / "results")
     # every kind of the catalogue but the measured surfaces (below) and the lone run

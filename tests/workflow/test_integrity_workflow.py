@@ -26,6 +26,7 @@ def _flip(path, where=0.5):
     path.write_bytes(bytes(data))
 
 
+@pytest.mark.after_run_long
 def test_a_flipped_byte_is_found_and_the_file_remade_by_the_next_run(completed_run, tmp_path):
     workdir = tmp_path / "run"
     shutil.copytree(completed_run, workdir, symlinks=True)

@@ -61,6 +61,7 @@ def _job_inputs(dry_run_stdout: str, rule: str) -> set[str]:
     return {path.strip() for path in lines[0].split(", ")}
 
 
+@pytest.mark.after_run_long
 def test_measured_surface_runs_through_every_stage_as_a_second_study(completed_run, tmp_path):
     """A measured scan through every stage; and, run as a study of another name in the
     finished run's copy, the second study keeps its results apart from the first."""

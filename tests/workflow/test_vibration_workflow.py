@@ -33,6 +33,7 @@ def synthetic_record(f_m, periods=20, per_period=60):
     return time, OFFSET + sum(a * np.cos(k * theta + 0.5 * k) for k, a in enumerate(AMPLITUDES, start=1))
 
 
+@pytest.mark.after_run_long
 def test_measured_files_rerun_only_the_comparison_and_its_figure(completed_run, tmp_path):
     # the finished run whole (its code, config, results and Snakemake metadata), so only the
     # measured files differ from what produced the results

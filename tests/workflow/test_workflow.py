@@ -171,6 +171,7 @@ RERUN_PATTERNS = ("test/paper/surfaces/grade5/seed1.nc", "test/paper/asperities/
                   "test/complete_deviations/dynamics/op1.nc")
 
 
+@pytest.mark.after_run_long
 def test_same_config_gives_bit_identical_files_at_every_stage(completed_run, tmp_path):
     """Rerun one job of each computing stage from the session run's inputs: same files, bit for bit.
 
