@@ -5,12 +5,21 @@ priorities (high, medium, low) on one file of each structure the ``config/test``
 (a structure: the set of variable names and their dimensions; the smallest file of each, as
 files of one structure come from one writer), and on a measured surface
 (tests/workflow/test_measured.py's run). A structure whose file another checked file
-contains whole is left out: every global attribute name and every variable with its
-dimensions, type and attributes (values included) are in the other file, and every name its
-variables' ``coordinates``, ``bounds`` and ``ancillary_variables`` attributes give is a
-variable of its own (so no reference can dangle in it alone). That is the case of the
-models' dynamics files: the paper's, the complete model's and the deviations model's are
-each a part of the face model's, which adds its variables to the same writer's. A failed check at any priority fails the test, and
+contains whole is left out (:func:`files_to_check`): each of its global attributes is in
+the other file with its type (``Conventions``, ``featureType`` and ``external_variables``,
+which the checker reads, with their values), each of its variables with its dimensions,
+type and attributes (values included), each dimension with its size class (0, 1, more);
+every variable its variables name (``coordinates``, ``bounds``, ``ancillary_variables``,
+``grid_mapping``, ``cell_measures``, ``formula_terms``, ``climatology``, ``geometry``,
+``node_coordinates``) is one of its own, so no reference can dangle in it alone; and none of
+its variables carries an attribute the checker compares with the data (``actual_range``,
+``valid_range``, ``flag_values``, ...). The checks that read the data then see nothing the
+other file does not have, but the coordinate values: the test checks those of a left-out
+file itself (:func:`_coordinate_problems`). That is the case of the models' dynamics files
+(the paper's, the complete model's and the deviations model's are each a part of the face
+model's, which adds its variables to the same writer's) and of the deviations model's
+deviations (a part of the face model's, which adds the helix); not of the paper's dynamics
+summary, whose seed dimension has two realisations where the complete model's has one. A failed check at any priority fails the test, and
 so does an exception inside the checker, but one: its monotonicity check of coordinate
 variables takes differences of the values and raises on the string-valued ones (surface,
 model, operating point, ...; the netCDF-4 data model allows them, CF 1.11 section 1.3 asks
@@ -93,24 +102,44 @@ def cf_findings(path: Path) -> list[str]:
     return found
 
 
-#: the attributes by which a variable names other variables of its file (CF 1.11 5, 7.1, 3.4)
-_REFERENCES = ("coordinates", "bounds", "ancillary_variables")
+#: the attributes by which a variable names other variables of its file (CF 1.11 sections
+#: 3.4, 4.3.3, 5, 5.6, 7.1, 7.2, 7.4 and 7.5); ``key: name`` forms are read for the names
+_REFERENCES = ("coordinates", "bounds", "ancillary_variables", "grid_mapping", "cell_measures",
+               "formula_terms", "climatology", "geometry", "node_coordinates")
+#: variable attributes the checker compares with the variable's data
+_DATA_ATTRIBUTES = ("actual_range", "valid_range", "valid_min", "valid_max", "flag_values", "flag_masks",
+                    "missing_value", "scale_factor", "add_offset")
+#: global attributes whose values the checker reads (the others: their type)
+_READ_GLOBALS = ("Conventions", "featureType", "external_variables")
+
+
+def _value(value) -> tuple:
+    """An attribute's value, exactly: its type, shape and bytes (a NaN equals itself)."""
+    array = np.asarray(value)
+    return array.dtype.str, array.shape, array.tobytes()
 
 
 def _outline(ds) -> tuple[frozenset, frozenset, bool]:
-    """A file's global attribute names; its variables, each with its dimensions, type and
-    attributes (values as text); and whether every variable its variables name is in it."""
-    variables = frozenset((name, variable.dimensions, str(variable.dtype),
-                           tuple((key, repr(variable.getncattr(key))) for key in sorted(variable.ncattrs())))
+    """What the checker sees of a file but its data (module docstring): its global
+    attributes, its dimensions and variables; and whether it may be left out for a file
+    that holds the same (every variable it names is its own, none of its variables carries
+    an attribute the checker compares with the data)."""
+    names = frozenset((key, _value(ds.getncattr(key)) if key in _READ_GLOBALS else type(ds.getncattr(key)).__name__)
+                      for key in ds.ncattrs())
+    sizes = {name: min(len(dimension), 2) for name, dimension in ds.dimensions.items()}
+    variables = frozenset((name, tuple((dim, sizes[dim]) for dim in variable.dimensions), str(variable.dtype),
+                           tuple((key, _value(variable.getncattr(key))) for key in sorted(variable.ncattrs())))
                           for name, variable in ds.variables.items())
     named = {word for variable in ds.variables.values() for key in _REFERENCES if key in variable.ncattrs()
-             for word in str(variable.getncattr(key)).split()}
-    return frozenset(ds.ncattrs()), variables, named <= set(ds.variables)
+             for word in str(variable.getncattr(key)).split() if not word.endswith(":")}
+    plain = not any(key in variable.ncattrs() for variable in ds.variables.values() for key in _DATA_ATTRIBUTES)
+    return names, variables, plain and named <= set(ds.variables)
 
 
-def one_per_structure(results: Path) -> list[Path]:
+def files_to_check(results: Path) -> tuple[list[Path], dict[Path, Path]]:
     """The smallest netCDF file under ``results`` of each structure (variable names with
-    their dimensions), less those another of them contains whole (module docstring)."""
+    their dimensions), less those another of them holds whole (module docstring); and the
+    files left out, each with the file that holds it."""
     import netCDF4
 
     chosen: dict[tuple, Path] = {}
@@ -122,25 +151,37 @@ def one_per_structure(results: Path) -> list[Path]:
                 chosen[structure] = path
                 outlines[path] = _outline(ds)
 
-    def contained(path: Path) -> bool:
-        names, variables, whole = outlines[path]
-        return whole and any(other != path and names <= outlines[other][0] and variables < outlines[other][1]
-                             for other in outlines)
+    def holder(path: Path) -> Path | None:
+        names, variables, may_leave = outlines[path]
+        return next((other for other in sorted(outlines) if may_leave and other != path
+                     and names <= outlines[other][0] and variables < outlines[other][1]), None)
 
-    return sorted(path for path in chosen.values() if not contained(path))
+    held = {path: holder(path) for path in chosen.values()}
+    return sorted(path for path, other in held.items() if other is None), \
+        {path: other for path, other in held.items() if other is not None}
 
 
 @pytest.mark.after_run_long
 def test_every_structure_the_run_writes_passes_the_cf_checker(completed_run):
-    files = one_per_structure(completed_run / "results")
+    results = completed_run / "results"
+    files, left_out = files_to_check(results)
     # every kind of the catalogue but the measured surfaces (below) and the lone run
-    # datasets, several structures of some (test_variables_written.py checks the kinds);
-    # the dynamics files of the face model alone, which hold the other models' whole
-    assert len(files) >= 18, files
-    dynamics = [path.relative_to(completed_run / "results").as_posix() for path in files
-                if path.parent.name == "dynamics" and path.name.startswith("op")]
-    assert dynamics == ["test/complete_face/dynamics/op2.nc"], dynamics
+    # datasets, several structures of some (test_variables_written.py checks the kinds)
+    assert len(files) == 22, files
+    # the files another one holds whole (module docstring), each of them written by the
+    # writer of the file that holds it
+    relative = {path.relative_to(results).as_posix(): other.relative_to(results).as_posix()
+                for path, other in left_out.items()}
+    assert relative == {
+        "test/paper/dynamics/op2.nc": "test/complete/dynamics/op2.nc",
+        "test/complete/dynamics/op2.nc": "test/complete_deviations/dynamics/op2.nc",
+        "test/complete_deviations/dynamics/op2.nc": "test/complete_face/dynamics/op2.nc",
+        "test/complete_deviations/deviations/grade5/seed0.nc": "test/complete_face/deviations/grade5/seed0.nc",
+    }, relative
     findings = {path.relative_to(completed_run).as_posix(): cf_findings(path) for path in files}
+    # a left-out file's coordinate values are its own: checked here (the rest the checker
+    # reads of it, its holder has)
+    findings |= {path.relative_to(completed_run).as_posix(): _coordinate_problems(path) for path in left_out}
     failed = {name: found for name, found in findings.items() if found}
     assert not failed, "\n".join(f"{name}: {found[:5]}" for name, found in failed.items())
 

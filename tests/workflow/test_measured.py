@@ -37,13 +37,14 @@ def write_scan(path, n=160, seed=4):
 def measured_config(workdir, file="data/scan.x3p", run=None):
     """The test profile with the scan as one more surface, written beside it; with ``run``,
     a study of that name whose one model (the paper's) runs the scan and one realisation of
-    one W-M grade at one operating point."""
+    one W-M grade at one operating point, from another base seed."""
     config = yaml.safe_load(TEST_CONFIG.read_text())
     # an accuracy grade: the face-lead model takes its misalignment from it
     config["surfaces"]["scan"] = {"topography": {"file": file}, "grid_points": 128, "accuracy_grade": 6}
     name = "with_scan.yaml"
     if run is not None:
         config["run"] = run
+        config["base_seed"] = config["base_seed"] + 1
         config["models"] = {"paper": {"scope": {"surfaces": ["grade5", "scan"], "seeds": [0]}}}
         for key in ("maps", "sensitivity", "bem"):
             config[key] = {**config.get(key, {}), "enabled": False}
@@ -95,8 +96,8 @@ def test_measured_surface_runs_through_every_stage_as_a_second_study(completed_r
     snakemake(workdir, f"{run}/dynamics/summary.nc", "--cores", "2", "--configfile", alone)
 
     # two studies in one copy: the second wrote under its own prefix only (every stage that
-    # computes from a seed, surface to dynamics), the first's files are as they were, the
-    # same grade and seed in both give the same heights, and what the second did not run
+    # computes from a seed, surface to dynamics), the first's files are as they were, its
+    # grade is its own (another base seed: other heights), and what the second did not run
     # yet it plans under its prefix; the first, asked again, plans nothing
     written = {path.relative_to(workdir).as_posix() for path in (workdir / "results").rglob("*")
                if path.is_file() and not path.is_relative_to(workdir / "results/test")}
@@ -105,7 +106,7 @@ def test_measured_surface_runs_through_every_stage_as_a_second_study(completed_r
     assert {path: path.read_bytes() for path in (workdir / "results/test").rglob("*") if path.is_file()} == first
     with xr.open_dataset(workdir / f"{run}/surfaces/grade5/seed0.nc") as second, \
             xr.open_dataset(workdir / "results/test/paper/surfaces/grade5/seed0.nc") as one:
-        np.testing.assert_array_equal(second["height"].values, one["height"].values)
+        assert not np.array_equal(second["height"].values, one["height"].values)
     rest = planned_outputs(snakemake(workdir, "-n", "--configfile", alone).stdout)
     assert "results/measured/roughgear.sqlite" in rest
     assert all(path.startswith("results/measured/") for path in rest) and not rest & written, sorted(rest)
