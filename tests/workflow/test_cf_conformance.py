@@ -19,12 +19,14 @@ file itself (:func:`_coordinate_problems`). That is the case of the models' dyna
 (the paper's, the complete model's and the deviations model's are each a part of the face
 model's, which adds its variables to the same writer's) and of the deviations model's
 deviations (a part of the face model's, which adds the helix); not of the paper's dynamics
-summary, whose seed dimension has two realisations where the complete model's has one. A failed check at any priority fails the test, and
-so does an exception inside the checker, but one: its monotonicity check of coordinate
-variables takes differences of the values and raises on the string-valued ones (surface,
-model, operating point, ...; the netCDF-4 data model allows them, CF 1.11 section 1.3 asks
-coordinate variables to be numeric, docs/results.md says so). For those files the test makes
-that check itself: numeric coordinate variables strictly monotonic, string ones unique.
+summary, whose seed dimension has two realisations where the complete model's has one.
+
+A failed check at any priority fails the test, and so does an exception inside the
+checker, but one: its monotonicity check of coordinate variables takes differences of the
+values and raises on the string-valued ones (surface, model, operating point, ...; the
+netCDF-4 data model allows them, CF 1.11 section 1.3 asks coordinate variables to be
+numeric, docs/results.md says so). For those files the test makes that check itself:
+numeric coordinate variables strictly monotonic, string ones unique.
 
 ``python -m tests.workflow.test_cf_conformance RESULTS`` prints the findings for any results
 folder (every file, not one per structure).
@@ -124,8 +126,8 @@ def _outline(ds) -> tuple[frozenset, frozenset, bool]:
     attributes, its dimensions and variables; and whether it may be left out for a file
     that holds the same (every variable it names is its own, none of its variables carries
     an attribute the checker compares with the data)."""
-    names = frozenset((key, _value(ds.getncattr(key)) if key in _READ_GLOBALS else type(ds.getncattr(key)).__name__)
-                      for key in ds.ncattrs())
+    attributes = frozenset((key, _value(ds.getncattr(key)) if key in _READ_GLOBALS
+                            else type(ds.getncattr(key)).__name__) for key in ds.ncattrs())
     sizes = {name: min(len(dimension), 2) for name, dimension in ds.dimensions.items()}
     variables = frozenset((name, tuple((dim, sizes[dim]) for dim in variable.dimensions), str(variable.dtype),
                            tuple((key, _value(variable.getncattr(key))) for key in sorted(variable.ncattrs())))
@@ -133,7 +135,7 @@ def _outline(ds) -> tuple[frozenset, frozenset, bool]:
     named = {word for variable in ds.variables.values() for key in _REFERENCES if key in variable.ncattrs()
              for word in str(variable.getncattr(key)).split() if not word.endswith(":")}
     plain = not any(key in variable.ncattrs() for variable in ds.variables.values() for key in _DATA_ATTRIBUTES)
-    return names, variables, plain and named <= set(ds.variables)
+    return attributes, variables, plain and named <= set(ds.variables)
 
 
 def files_to_check(results: Path) -> tuple[list[Path], dict[Path, Path]]:
@@ -152,9 +154,9 @@ def files_to_check(results: Path) -> tuple[list[Path], dict[Path, Path]]:
                 outlines[path] = _outline(ds)
 
     def holder(path: Path) -> Path | None:
-        names, variables, may_leave = outlines[path]
+        attributes, variables, may_leave = outlines[path]
         return next((other for other in sorted(outlines) if may_leave and other != path
-                     and names <= outlines[other][0] and variables < outlines[other][1]), None)
+                     and attributes <= outlines[other][0] and variables < outlines[other][1]), None)
 
     held = {path: holder(path) for path in chosen.values()}
     return sorted(path for path, other in held.items() if other is None), \
